@@ -44,6 +44,7 @@ subdir('src/compat')
 
 mapfile = files('src/barebgi.sym')
 libbarebgi = both_libraries('barebgi', lib_sources,
+  link_whole : raster_cell_libs,
   include_directories : [config_inc, public_inc],
   dependencies : lib_deps,
   link_args : ['-Wl,--version-script=' + (meson.current_source_dir() / 'src/barebgi.sym')],

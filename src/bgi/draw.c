@@ -18,7 +18,13 @@ BGI_EXPORT void bgi_putpixel(struct bgi *g, int x, int y, int color)
     if (cx < c.x0 || cx > c.x1 || cy < c.y0 || cy > c.y1)
         return;
     bgi_canvas *p = bgi_active(g);
-    bgi_canvas_row(p, (int)cy)[cx] = bgi_color_cell(g, color);
+    bgi_cell v = bgi_color_cell(g, color);
+    if (!p->wide && bgi_cell_narrow(v))
+        bgi_canvas_row8(p, (int)cy)[cx] = (uint8_t)v;
+    else if (bgi_canvas_fit(p, v))
+        bgi_canvas_set(p, (int)cx, (int)cy, v);
+    else
+        return;
     /* Inline damage: putpixel is the hottest call of lab programs. */
     bgi_rect *d = &p->dirty;
     if (d->x0 > d->x1) {
@@ -40,7 +46,7 @@ BGI_EXPORT unsigned bgi_getpixel(struct bgi *g, int x, int y)
     int64_t cx = bgi_cx(g, x), cy = bgi_cy(g, y);
     if (cx < 0 || cy < 0 || cx >= g->w || cy >= g->h)
         return 0;
-    return bgi_canvas_row(bgi_active(g), (int)cy)[cx];
+    return bgi_canvas_get(bgi_active(g), (int)cx, (int)cy);
 }
 
 static void draw_line(struct bgi *g, int64_t x1, int64_t y1, int64_t x2, int64_t y2)

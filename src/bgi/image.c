@@ -60,11 +60,15 @@ BGI_EXPORT void bgi_getimage(struct bgi *g, int left, int top, int right, int bo
             memset(row, 0, (size_t)w * sizeof(bgi_cell));
             continue;
         }
-        const bgi_cell *src = bgi_canvas_row(c, (int)sy);
-        for (int64_t x = 0; x < w; x++) {
-            int64_t sx = x0 + x;
-            row[x] = sx >= 0 && sx < c->w ? src[sx] : 0;
+        /* columns [a, b) of the image are on the canvas, the rest is 0 */
+        int64_t a = x0 < 0 ? -x0 : 0, b = c->w - x0 < w ? c->w - x0 : w;
+        if (a >= b) {
+            memset(row, 0, (size_t)w * sizeof(bgi_cell));
+            continue;
         }
+        memset(row, 0, (size_t)a * sizeof(bgi_cell));
+        bgi_canvas_read_row(c, (int)sy, (int)(x0 + a), (int)(b - a), row + a);
+        memset(row + b, 0, (size_t)(w - b) * sizeof(bgi_cell));
     }
 }
 
@@ -107,15 +111,36 @@ BGI_EXPORT void bgi_putimage(struct bgi *g, int left, int top, const void *bitma
         return;
     bgi_canvas *c = bgi_active(g);
     bgi_cell mask = (bgi_cell)g->maxcolor;
-    for (int64_t y = cy0; y <= cy1; y++) {
-        bgi_cell *d = bgi_canvas_row(c, (int)y);
+    /* A byte page takes the image as it is unless it brings values that
+     * need 32-bit cells (true colours): then the page is widened first. */
+    bool wide = c->wide;
+    for (int64_t y = cy0; !wide && y <= cy1; y++) {
         const bgi_cell *s = src + (y - y0) * hd.w;
-        if (op == COPY_PUT) {
-            memcpy(d + cx0, s + (cx0 - x0), (size_t)(cx1 - cx0 + 1) * sizeof(bgi_cell));
-            continue;
-        }
         for (int64_t x = cx0; x <= cx1; x++)
-            d[x] = combine(d[x], s[x - x0], op, mask);
+            if (!bgi_cell_narrow(s[x - x0])) {
+                if (bgi_canvas_widen(c) < 0) {
+                    bgi_seterr(g, grNoLoadMem);
+                    return;
+                }
+                wide = true;
+                break;
+            }
+    }
+    for (int64_t y = cy0; y <= cy1; y++) {
+        const bgi_cell *s = src + (y - y0) * hd.w;
+        if (wide) {
+            bgi_cell *d = bgi_canvas_row32(c, (int)y);
+            if (op == COPY_PUT) {
+                memcpy(d + cx0, s + (cx0 - x0), (size_t)(cx1 - cx0 + 1) * sizeof(bgi_cell));
+                continue;
+            }
+            for (int64_t x = cx0; x <= cx1; x++)
+                d[x] = combine(d[x], s[x - x0], op, mask);
+        } else {
+            uint8_t *d = bgi_canvas_row8(c, (int)y);
+            for (int64_t x = cx0; x <= cx1; x++)
+                d[x] = (uint8_t)(op == COPY_PUT ? s[x - x0] : combine(d[x], s[x - x0], op, mask));
+        }
     }
     bgi_canvas_damage(c, (int)cx0, (int)cy0, (int)cx1, (int)cy1);
     bgi_drawn(g);

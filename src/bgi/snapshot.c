@@ -18,9 +18,9 @@ static inline uint32_t cell_rgb(const uint32_t *lut, bgi_cell v)
 static void row_rgb(struct bgi *g, int y, unsigned char *out)
 {
     const uint32_t *lut = bgi_palette_lut(g);
-    const bgi_cell *row = bgi_canvas_row(&g->pages[g->visual], y);
+    const bgi_canvas *page = &g->pages[g->visual];
     for (int x = 0; x < g->w; x++) {
-        uint32_t c = cell_rgb(lut, row[x]);
+        uint32_t c = cell_rgb(lut, bgi_canvas_get(page, x, y));
         out[3 * x] = (unsigned char)(c >> 16);
         out[3 * x + 1] = (unsigned char)(c >> 8);
         out[3 * x + 2] = (unsigned char)c;
@@ -98,11 +98,10 @@ BGI_EXPORT int bgi_visual_rgb(unsigned *out, int *w, int *h)
     if (!g->opened || !out)
         return -ENODEV;
     const uint32_t *lut = bgi_palette_lut(g);
-    for (int y = 0; y < g->h; y++) {
-        const bgi_cell *row = bgi_canvas_row(&g->pages[g->visual], y);
+    const bgi_canvas *page = &g->pages[g->visual];
+    for (int y = 0; y < g->h; y++)
         for (int x = 0; x < g->w; x++)
-            out[(size_t)y * (size_t)g->w + (size_t)x] = cell_rgb(lut, row[x]);
-    }
+            out[(size_t)y * (size_t)g->w + (size_t)x] = cell_rgb(lut, bgi_canvas_get(page, x, y));
     if (w)
         *w = g->w;
     if (h)

@@ -56,16 +56,8 @@ BGI_EXPORT void bgi_cleardevice(struct bgi *g)
 {
     if (!bgi_ready(g))
         return;
-    bgi_paint p = background(g);
-    bgi_canvas *c = bgi_active(g);
-    if (p.color == 0 && c->stride == c->w) {
-        /* The usual background, index 0: all bytes zero, as fast as memory goes. */
-        memset(c->px, 0, (size_t)c->w * (size_t)c->h * sizeof(bgi_cell));
-        bgi_canvas_damage_all(c);
-    } else {
-        bgi_rect all = { 0, 0, g->w - 1, g->h - 1 };
-        bgi_raster_bar(c, all, 0, 0, g->w - 1, g->h - 1, &p);
-    }
+    /* A whole-page clear also makes a page that held COLOR() byte cells again. */
+    bgi_canvas_clear(bgi_active(g), background(g).color);
     g->cpx = g->cpy = 0;
     bgi_drawn(g);
 }

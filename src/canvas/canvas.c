@@ -2,16 +2,19 @@
 
 #include <errno.h>
 #include <stdlib.h>
+#include <string.h>
 
 int bgi_canvas_init(bgi_canvas *c, int w, int h)
 {
-    c->px = NULL;
+    c->px8 = NULL;
+    c->px32 = NULL;
+    c->wide = false;
     c->w = c->h = c->stride = 0;
     c->dirty = bgi_rect_empty();
     if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
         return -EINVAL;
-    c->px = calloc((size_t)w * (size_t)h, sizeof(bgi_cell));
-    if (!c->px)
+    c->px8 = calloc((size_t)w * (size_t)h, 1);
+    if (!c->px8)
         return -ENOMEM;
     c->w = w;
     c->h = h;
@@ -21,9 +24,57 @@ int bgi_canvas_init(bgi_canvas *c, int w, int h)
 
 void bgi_canvas_free(bgi_canvas *c)
 {
-    free(c->px);
-    c->px = NULL;
+    free(c->px8);
+    free(c->px32);
+    c->px8 = NULL;
+    c->px32 = NULL;
+    c->wide = false;
     c->w = c->h = c->stride = 0;
+}
+
+int bgi_canvas_widen(bgi_canvas *c)
+{
+    if (c->wide)
+        return 0;
+    size_t n = (size_t)c->stride * (size_t)c->h;
+    if (!c->px32) {
+        c->px32 = malloc(n * sizeof *c->px32);
+        if (!c->px32)
+            return -ENOMEM;
+    }
+    for (size_t i = 0; i < n; i++)
+        c->px32[i] = c->px8[i];
+    c->wide = true;
+    return 0;
+}
+
+int bgi_canvas_clear(bgi_canvas *c, bgi_cell v)
+{
+    size_t n = (size_t)c->stride * (size_t)c->h;
+    if (bgi_cell_narrow(v)) {
+        /* the 32-bit array stays allocated: a program that clears and draws
+         * COLOR() every frame must not pay an allocation per frame */
+        c->wide = false;
+        memset(c->px8, (int)v, n);
+    } else {
+        if (bgi_canvas_widen(c) < 0)
+            return -ENOMEM;
+        for (size_t i = 0; i < n; i++)
+            c->px32[i] = v;
+    }
+    bgi_canvas_damage_all(c);
+    return 0;
+}
+
+void bgi_canvas_read_row(const bgi_canvas *c, int y, int x0, int n, bgi_cell *out)
+{
+    if (c->wide) {
+        memcpy(out, bgi_canvas_row32(c, y) + x0, (size_t)n * sizeof *out);
+    } else {
+        const uint8_t *s = bgi_canvas_row8(c, y) + x0;
+        for (int i = 0; i < n; i++)
+            out[i] = s[i];
+    }
 }
 
 static int imin(int a, int b) { return a < b ? a : b; }

@@ -5,6 +5,14 @@
  * (0..255) or a true colour with BAREBGI_RGB_FLAG set (see graphics.h).
  * Storing values rather than device pixels is what makes getpixel() return
  * what was drawn, XOR act on indices and setpalette() recolour the screen.
+ *
+ * Two cell widths, one page at a time: lab programs draw palette indices
+ * almost always, so a page starts as one byte per cell (px8), a quarter of
+ * the memory traffic of every fill, clear and present. The first value that
+ * does not fit a byte (a COLOR(r,g,b)) widens the page to 32-bit cells
+ * (px32, allocated then and kept); clearing the whole page to an index
+ * narrows it again. Exactly one of the two arrays holds the page, `wide`
+ * says which; readers that do not care use bgi_canvas_get / _read_row.
  */
 #ifndef BAREBGI_CANVAS_H
 #define BAREBGI_CANVAS_H
@@ -13,6 +21,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* A colour value as stored (in a 32-bit cell; an 8-bit cell holds the
+ * values 0..255 of it). */
 typedef uint32_t bgi_cell;
 
 /* Inclusive rectangle; empty when x0 > x1 or y0 > y1. */
@@ -21,15 +31,74 @@ typedef struct bgi_rect {
 } bgi_rect;
 
 typedef struct bgi_canvas {
-    bgi_cell *px;   /* row y starts at px + y * stride */
+    uint8_t *px8;   /* byte cells: row y starts at px8 + y * stride */
+    uint32_t *px32; /* 32-bit cells, same layout; NULL until first needed */
+    bool wide;      /* the page is in px32 (else in px8) */
     int w, h;
     int stride;     /* in cells */
     bgi_rect dirty; /* damage since the last present; empty when clean */
 } bgi_canvas;
 
-/* Allocates a w x h canvas filled with 0. Returns 0 or -ENOMEM / -EINVAL. */
+/* Allocates a w x h byte canvas filled with 0. Returns 0 or -ENOMEM / -EINVAL. */
 int bgi_canvas_init(bgi_canvas *c, int w, int h);
 void bgi_canvas_free(bgi_canvas *c);
+
+/* True when v can be stored in a byte cell. */
+static inline bool bgi_cell_narrow(bgi_cell v) { return v <= 0xFFu; }
+
+/* Makes the page 32-bit (copying what it holds). 0 or -ENOMEM (then the
+ * page is unchanged and still narrow). */
+int bgi_canvas_widen(bgi_canvas *c);
+/* Makes sure value v can be stored: widens the page if v needs it.
+ * False only when that widening ran out of memory. */
+static inline bool bgi_canvas_fit(bgi_canvas *c, bgi_cell v)
+{
+    return c->wide || bgi_cell_narrow(v) || bgi_canvas_widen(c) == 0;
+}
+/* Sets every cell to v (narrowing the page when v fits a byte) and damages
+ * everything. -ENOMEM when v needs a widening that failed (page unchanged). */
+int bgi_canvas_clear(bgi_canvas *c, bgi_cell v);
+
+/* Bytes per cell of the page as it is now, and the start of row y. */
+static inline size_t bgi_canvas_cell_size(const bgi_canvas *c) { return c->wide ? 4 : 1; }
+static inline uint8_t *bgi_canvas_row8(const bgi_canvas *c, int y)
+{
+    return c->px8 + (size_t)y * (size_t)c->stride;
+}
+static inline uint32_t *bgi_canvas_row32(const bgi_canvas *c, int y)
+{
+    return c->px32 + (size_t)y * (size_t)c->stride;
+}
+static inline void *bgi_canvas_row_bytes(const bgi_canvas *c, int y)
+{
+    return c->wide ? (void *)bgi_canvas_row32(c, y) : (void *)bgi_canvas_row8(c, y);
+}
+
+/* One cell, (x, y) inside the canvas. */
+static inline bgi_cell bgi_canvas_get(const bgi_canvas *c, int x, int y)
+{
+    return c->wide ? bgi_canvas_row32(c, y)[x] : bgi_canvas_row8(c, y)[x];
+}
+/* Stores v at (x, y) inside the canvas; the page must fit v already
+ * (bgi_canvas_fit). No damage. */
+static inline void bgi_canvas_set(bgi_canvas *c, int x, int y, bgi_cell v)
+{
+    if (c->wide)
+        bgi_canvas_row32(c, y)[x] = v;
+    else
+        bgi_canvas_row8(c, y)[x] = (uint8_t)v;
+}
+/* Stores v at (x, y) inside the canvas, widening the page if v needs it;
+ * false when that ran out of memory. For code off the hot paths. */
+static inline bool bgi_canvas_store(bgi_canvas *c, int x, int y, bgi_cell v)
+{
+    if (!bgi_canvas_fit(c, v))
+        return false;
+    bgi_canvas_set(c, x, y, v);
+    return true;
+}
+/* Cells x0..x0+n-1 of row y (inside the canvas) as 32-bit values. */
+void bgi_canvas_read_row(const bgi_canvas *c, int y, int x0, int n, bgi_cell *out);
 
 static inline bgi_rect bgi_rect_empty(void)
 {
@@ -54,7 +123,5 @@ static inline void bgi_canvas_damage_all(bgi_canvas *c)
     c->dirty.x1 = c->w - 1;
     c->dirty.y1 = c->h - 1;
 }
-
-static inline bgi_cell *bgi_canvas_row(const bgi_canvas *c, int y) { return c->px + (size_t)y * (size_t)c->stride; }
 
 #endif

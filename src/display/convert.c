@@ -169,14 +169,17 @@ void bgi_convert_borders(const bgi_converter *cv)
 }
 
 /*
- * Row converters: n cells -> n*s device pixels. A cell is a palette index
- * (through dlut, already in device values) or a true colour packed here.
- * The scale loop is specialised for 1 and 2, the common cases.
+ * Row converters: n cells -> n*s device pixels. A byte cell is a palette
+ * index (through dlut, already in device values); a 32-bit cell is an
+ * index too, or a true colour packed here. One converter per device format
+ * and cell width, so the pixel loop never tests either. The scale loop is
+ * specialised for 1 and 2, the common cases.
  */
-#define CELL(c, PACK) (((c) & BAREBGI_RGB_FLAG) ? PACK((c) & 0xffffff) : dlut[(c) & 0xff])
+#define CELL32(c, PACK) (((c) & BAREBGI_RGB_FLAG) ? PACK((c) & 0xffffff) : dlut[(c) & 0xff])
+#define CELL8(c, PACK) dlut[c]
 
-#define DEFINE_ROW(NAME, T, PACK)                                                            \
-    static void NAME(T *restrict out, const bgi_cell *restrict in, int n, int s,              \
+#define DEFINE_ROW(NAME, T, IN, CELL, PACK)                                                  \
+    static void NAME(T *restrict out, const IN *restrict in, int n, int s,                   \
                      const uint32_t *restrict dlut)                                          \
     {                                                                                        \
         if (s == 1) {                                                                        \
@@ -200,15 +203,18 @@ void bgi_convert_borders(const bgi_converter *cv)
 static inline uint32_t pack_id(uint32_t c) { return c; }
 static inline uint32_t pack_bgr565(uint32_t c) { return pack_565(swap_rb(c)); }
 
-DEFINE_ROW(row_xrgb, uint32_t, pack_id)
-DEFINE_ROW(row_xbgr, uint32_t, swap_rb)
-DEFINE_ROW(row_rgb565, uint16_t, pack_565)
-DEFINE_ROW(row_bgr565, uint16_t, pack_bgr565)
+DEFINE_ROW(row_xrgb, uint32_t, uint32_t, CELL32, pack_id)
+DEFINE_ROW(row_xbgr, uint32_t, uint32_t, CELL32, swap_rb)
+DEFINE_ROW(row_rgb565, uint16_t, uint32_t, CELL32, pack_565)
+DEFINE_ROW(row_bgr565, uint16_t, uint32_t, CELL32, pack_bgr565)
+/* byte cells: the device format is all in dlut already */
+DEFINE_ROW(row8_32, uint32_t, uint8_t, CELL8, pack_id)
+DEFINE_ROW(row8_16, uint16_t, uint8_t, CELL8, pack_id)
 
 /* 24 bit: value v stored as bytes v, v>>8, v>>16 (the 4-byte store may spill one
  * byte past the run, which the row buffer has room for). */
-#define DEFINE_ROW24(NAME, PACK)                                                             \
-    static void NAME(uint8_t *restrict out, const bgi_cell *restrict in, int n, int s,        \
+#define DEFINE_ROW24(NAME, IN, CELL, PACK)                                                   \
+    static void NAME(uint8_t *restrict out, const IN *restrict in, int n, int s,             \
                      const uint32_t *restrict dlut)                                          \
     {                                                                                        \
         for (int i = 0; i < n; i++) {                                                        \
@@ -220,8 +226,9 @@ DEFINE_ROW(row_bgr565, uint16_t, pack_bgr565)
         }                                                                                    \
     }
 
-DEFINE_ROW24(row_rgb888, pack_id)
-DEFINE_ROW24(row_bgr888, swap_rb)
+DEFINE_ROW24(row_rgb888, uint32_t, CELL32, pack_id)
+DEFINE_ROW24(row_bgr888, uint32_t, CELL32, swap_rb)
+DEFINE_ROW24(row8_24, uint8_t, CELL8, pack_id)
 
 static void refresh_dlut(bgi_converter *cv, const uint32_t *lut)
 {
@@ -246,7 +253,21 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
                    (size_t)(cv->ox + r.x0 * s) * bpp;
 
     for (int y = r.y0; y <= r.y1; y++) {
-        const bgi_cell *in = bgi_canvas_row(page, y) + r.x0;
+        if (!page->wide) {
+            const uint8_t *in8 = bgi_canvas_row8(page, y) + r.x0;
+            switch (bpp) {
+            case 4: row8_32((uint32_t *)(void *)cv->row, in8, n, s, cv->dlut); break;
+            case 3: row8_24(cv->row, in8, n, s, cv->dlut); break;
+            case 2: row8_16((uint16_t *)(void *)cv->row, in8, n, s, cv->dlut); break;
+            default: return;
+            }
+            for (int k = 0; k < s; k++) {
+                memcpy(dst, cv->row, bytes);
+                dst += cv->dst.pitch;
+            }
+            continue;
+        }
+        const bgi_cell *in = bgi_canvas_row32(page, y) + r.x0;
         switch (f) {
         case BGI_PIX_XRGB8888: row_xrgb((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;
         case BGI_PIX_XBGR8888: row_xbgr((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;

@@ -27,22 +27,23 @@ static void fill(bgi_canvas *c, int x0, int y0, int x1, int y1, bgi_cell v)
         x1 = c->w - 1;
     if (y1 >= c->h)
         y1 = c->h - 1;
-    for (int y = y0; y <= y1; y++) {
-        bgi_cell *row = bgi_canvas_row(c, y);
+    if (!bgi_canvas_fit(c, v))
+        return;
+    for (int y = y0; y <= y1; y++)
         for (int x = x0; x <= x1; x++)
-            row[x] = v;
-    }
+            bgi_canvas_set(c, x, y, v);
     bgi_canvas_damage(c, x0, y0, x1, y1);
 }
 
 static void glyph(bgi_textlayer *t, bgi_canvas *c, unsigned char ch)
 {
     int px = t->x * CW, py = t->y * CH;
+    if (!bgi_canvas_fit(c, (bgi_cell)t->fg) || !bgi_canvas_fit(c, (bgi_cell)t->bg))
+        return;
     for (int r = 0; r < CH && py + r < c->h; r++) {
-        bgi_cell *row = bgi_canvas_row(c, py + r);
         uint8_t bits = bgi_font8x8[ch][r];
         for (int i = 0; i < CW && px + i < c->w; i++)
-            row[px + i] = (bits & (0x80 >> i)) ? (bgi_cell)t->fg : (bgi_cell)t->bg;
+            bgi_canvas_set(c, px + i, py + r, (bits & (0x80 >> i)) ? (bgi_cell)t->fg : (bgi_cell)t->bg);
     }
     bgi_canvas_damage(c, px, py, px + CW - 1, py + CH - 1);
 }
@@ -52,7 +53,7 @@ static void scroll(bgi_textlayer *t, bgi_canvas *c)
 {
     int h = t->rows * CH < c->h ? t->rows * CH : c->h;
     for (int y = 0; y + CH < h; y++)
-        memmove(bgi_canvas_row(c, y), bgi_canvas_row(c, y + CH), (size_t)c->w * sizeof(bgi_cell));
+        memmove(bgi_canvas_row_bytes(c, y), bgi_canvas_row_bytes(c, y + CH), (size_t)c->w * bgi_canvas_cell_size(c));
     fill(c, 0, h - CH, c->w - 1, h - 1, (bgi_cell)t->bg);
     bgi_canvas_damage(c, 0, 0, c->w - 1, h - 1);
 }

@@ -34,7 +34,7 @@ static int64_t clamp_radius(int64_t r)
 }
 
 /* n cells from p with op; the switch is outside the loops. */
-static void run_op(bgi_cell *p, int64_t n, bgi_cell v, int op)
+static void run_op(bgi_pix *p, int64_t n, bgi_cell v, int op)
 {
     switch (op) {
     case BGI_OP_XOR: for (int64_t i = 0; i < n; i++) p[i] ^= v; break;
@@ -60,7 +60,7 @@ typedef struct arcctx {
  * left); x0..x1 already clipped to the screen columns. */
 static void arc_run(arcctx *k, int Y, int64_t x0, int64_t x1, int sgn)
 {
-    bgi_cell *row = bgi_canvas_row(k->c, Y);
+    bgi_pix *row = bgi__row(k->c, Y);
     if (k->ar.full) {
         int X0 = (int)(k->cx + sgn * (sgn > 0 ? x0 : x1));
         int64_t n = x1 - x0 + 1;
@@ -116,7 +116,7 @@ BGI_INLINE void ring_rows(arcctx *k, const bgi_ell *in, const bgi_ell *out, bool
                 arc_run(k, (int)Y, r0, r1, +1);
             continue;
         }
-        bgi_cell *row = bgi_canvas_row(k->c, (int)Y);
+        bgi_pix *row = bgi__row(k->c, (int)Y);
         int xa = (int)k->clip.x1 + 1, xb = -1;
         if (l0 <= l1) {
             int X0 = (int)(k->cx - l1), X1 = (int)(k->cx - l0);
@@ -158,7 +158,7 @@ static void draw_ring(arcctx *k, const bgi_ell *in, const bgi_ell *out)
 /* The common case gets its own loop: a whole thin ellipse from a W table,
  * entirely inside the clip, so no clipping, no angle test, and the op is a
  * constant in each instantiation. Same pixels as draw_ring. */
-BGI_INLINE void quick_outline(bgi_cell *px, ptrdiff_t stride, bgi_cell *ctr, const int32_t *W, int b, bgi_cell v,
+BGI_INLINE void quick_outline(bgi_pix *px, ptrdiff_t stride, bgi_pix *ctr, const int32_t *W, int b, bgi_cell v,
                               int op)
 {
     (void)px;
@@ -166,7 +166,7 @@ BGI_INLINE void quick_outline(bgi_cell *px, ptrdiff_t stride, bgi_cell *ctr, con
         int hi = W[qy], lo = W[qy + 1] + 1 < hi ? W[qy + 1] + 1 : hi;
         int l1 = lo > 1 ? lo : 1;
         for (int s = 0; s < (qy ? 2 : 1); s++) {
-            bgi_cell *r = ctr + (s ? qy : -qy) * stride;
+            bgi_pix *r = ctr + (s ? qy : -qy) * stride;
             for (int x = lo; x <= hi; x++)
                 bgi__put(r + x, v, op);
             for (int x = l1; x <= hi; x++)
@@ -198,7 +198,7 @@ BGI_INLINE void table_outline(bgi_canvas *c, bgi_rect k, int cx, int cy, const i
             int Y = s ? cy + qy : cy - qy;
             if (Y < k.y0 || Y > k.y1)
                 continue;
-            bgi_cell *row = bgi_canvas_row(c, Y);
+            bgi_pix *row = bgi__row(c, Y);
             for (int X = l0; X <= l1; X++)
                 bgi__put(row + X, v, op);
             for (int X = r0; X <= r1; X++)
@@ -227,7 +227,7 @@ static void table_dispatch(bgi_canvas *c, bgi_rect k, int cx, int cy, const int3
  * eight ways with the coinciding points of the axes and diagonals written
  * once. No table, no rows: the cheapest loop there is for the commonest
  * curve. */
-BGI_INLINE void midpoint_circle(bgi_cell *ctr, ptrdiff_t stride, int r, bgi_cell v, int op)
+BGI_INLINE void midpoint_circle(bgi_pix *ctr, ptrdiff_t stride, int r, bgi_cell v, int op)
 {
     if (r == 0) {
         bgi__put(ctr, v, op);
@@ -276,7 +276,7 @@ BGI_INLINE void midpoint_circle_clipped(bgi_canvas *c, bgi_rect k, int cx, int c
     do {                                                                                    \
         int X_ = (X), Y_ = (Y);                                                             \
         if (X_ >= k.x0 && X_ <= k.x1 && Y_ >= k.y0 && Y_ <= k.y1)                           \
-            bgi__put(c->px + (ptrdiff_t)Y_ * stride + X_, v, op);                           \
+            bgi__put(bgi__row(c, 0) + (ptrdiff_t)Y_ * stride + X_, v, op);                           \
     } while (0)
     if (r == 0) {
         PLOT(cx, cy);
@@ -329,7 +329,7 @@ static void clipped_circle_dispatch(bgi_canvas *c, bgi_rect k, int cx, int cy, i
 static void circle_dispatch(bgi_canvas *c, int cx, int cy, int r, bgi_cell v, int op)
 {
     ptrdiff_t stride = c->stride;
-    bgi_cell *ctr = c->px + (ptrdiff_t)cy * stride + cx;
+    bgi_pix *ctr = bgi__row(c, 0) + (ptrdiff_t)cy * stride + cx;
     switch (op) {
     case BGI_OP_XOR: midpoint_circle(ctr, stride, r, v, BGI_OP_XOR); break;
     case BGI_OP_OR: midpoint_circle(ctr, stride, r, v, BGI_OP_OR); break;
@@ -342,17 +342,17 @@ static void circle_dispatch(bgi_canvas *c, int cx, int cy, int r, bgi_cell v, in
 static void quick_dispatch(bgi_canvas *c, int cx, int cy, const int32_t *W, int b, bgi_cell v, int op)
 {
     ptrdiff_t stride = c->stride;
-    bgi_cell *ctr = c->px + (ptrdiff_t)cy * stride + cx;
+    bgi_pix *ctr = bgi__row(c, 0) + (ptrdiff_t)cy * stride + cx;
     switch (op) {
-    case BGI_OP_XOR: quick_outline(c->px, stride, ctr, W, b, v, BGI_OP_XOR); break;
-    case BGI_OP_OR: quick_outline(c->px, stride, ctr, W, b, v, BGI_OP_OR); break;
-    case BGI_OP_AND: quick_outline(c->px, stride, ctr, W, b, v, BGI_OP_AND); break;
-    case BGI_OP_NOT: quick_outline(c->px, stride, ctr, W, b, v, BGI_OP_NOT); break;
-    default: quick_outline(c->px, stride, ctr, W, b, v, BGI_OP_COPY); break;
+    case BGI_OP_XOR: quick_outline(bgi__row(c, 0), stride, ctr, W, b, v, BGI_OP_XOR); break;
+    case BGI_OP_OR: quick_outline(bgi__row(c, 0), stride, ctr, W, b, v, BGI_OP_OR); break;
+    case BGI_OP_AND: quick_outline(bgi__row(c, 0), stride, ctr, W, b, v, BGI_OP_AND); break;
+    case BGI_OP_NOT: quick_outline(bgi__row(c, 0), stride, ctr, W, b, v, BGI_OP_NOT); break;
+    default: quick_outline(bgi__row(c, 0), stride, ctr, W, b, v, BGI_OP_COPY); break;
     }
 }
 
-void bgi_raster_ellipse_arc(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
+void BGI_RFN(bgi_raster_ellipse_arc)(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
                             int start_deg, int end_deg, const bgi_pen *pen)
 {
     arcctx k;
@@ -538,14 +538,14 @@ static void fill_common(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, in
     bgi__damage(c, f.bb);
 }
 
-void bgi_raster_fill_ellipse(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
+void BGI_RFN(bgi_raster_fill_ellipse)(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
                              const bgi_paint *p)
 {
     bgi_arcrange full = bgi__arc_range(0, 360);
     fill_common(c, clip, cx, cy, rx, ry, &full, p);
 }
 
-void bgi_raster_fill_sector(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
+void BGI_RFN(bgi_raster_fill_sector)(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
                             int start_deg, int end_deg, const bgi_paint *p)
 {
     bgi_arcrange ar = bgi__arc_range(start_deg, end_deg);

@@ -76,7 +76,7 @@ static bool push(flood *f, int x, int y)
  * goes to usually none (only the border compare per pixel). */
 static bool scan_row(flood *f, int xl, int xr, int y)
 {
-    const bgi_cell *row = bgi_canvas_row(f->c, y);
+    const bgi_pix *row = bgi__row(f->c, y);
     const bgi_cell border = f->border;
     size_t b = bit_of(f, xl, y);
     bool in_run = false;
@@ -102,12 +102,12 @@ static bool scan_row(flood *f, int xl, int xr, int y)
     return true;
 }
 
-int bgi_raster_flood(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell border, const bgi_paint *p)
+int BGI_RFN(bgi_raster_flood)(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell border, const bgi_paint *p)
 {
     clip = bgi__safe_clip(c, clip);
     if (bgi_rect_is_empty(clip) || x < clip.x0 || x > clip.x1 || y < clip.y0 || y > clip.y1)
         return 0;
-    if (bgi_canvas_row(c, (int)y)[x] == border)
+    if (bgi__row(c, (int)y)[x] == border)
         return 0;
     flood f = { c, clip, border, NULL, (size_t)(clip.x1 - clip.x0) + 1, NULL, 0, 0 };
     size_t bits = f.w * ((size_t)(clip.y1 - clip.y0) + 1);
@@ -120,7 +120,7 @@ int bgi_raster_flood(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cel
     }
     while (f.n > 0) {
         seed s = f.stack[--f.n];
-        bgi_cell *row = bgi_canvas_row(c, s.y);
+        bgi_pix *row = bgi__row(c, s.y);
         size_t b = bit_of(&f, s.x, s.y);
         if (seen(&f, b) || row[s.x] == border)
             continue;

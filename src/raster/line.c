@@ -55,7 +55,7 @@ typedef struct run {
     unsigned dk;              /* +1 or -1 (mod 16) */
 } run;
 
-BGI_INLINE void run_loop(bgi_cell *px, run s, bgi_cell color, uint16_t style, bool solid, int op, pixbuf *pb)
+BGI_INLINE void run_loop(bgi_pix *px, run s, bgi_cell color, uint16_t style, bool solid, int op, pixbuf *pb)
 {
     ptrdiff_t off = s.off;
     int64_t r = s.r;
@@ -80,7 +80,7 @@ BGI_INLINE void run_loop(bgi_cell *px, run s, bgi_cell color, uint16_t style, bo
     }
 }
 
-static void run_dispatch(bgi_cell *px, run s, bgi_cell color, uint16_t style, int op, pixbuf *pb)
+static void run_dispatch(bgi_pix *px, run s, bgi_cell color, uint16_t style, int op, pixbuf *pb)
 {
     bool solid = style == 0xFFFFu;
 #define CASE(OP)                                                          \
@@ -196,7 +196,7 @@ static bgi_rect thin_line(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, 
         s.k = (unsigned)(tlo & 15);
         s.dk = 1u;
     }
-    run_dispatch(c->px, s, color, style, op, pb);
+    run_dispatch(bgi__row(c, 0), s, color, style, op, pb);
 
     bgi_rect bb;
     if (xmaj) {
@@ -230,7 +230,7 @@ static bgi_rect pen_line(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, i
     return bb;
 }
 
-void bgi_raster_line(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_t x1, int64_t y1,
+void BGI_RFN(bgi_raster_line)(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_t x1, int64_t y1,
                      const bgi_pen *pen)
 {
     clip = bgi__safe_clip(c, clip);
@@ -245,13 +245,13 @@ static int cmp_off(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-void bgi_raster_polyline(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n, const bgi_pen *pen)
+void BGI_RFN(bgi_raster_polyline)(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n, const bgi_pen *pen)
 {
     clip = bgi__safe_clip(c, clip);
     if (n <= 0 || bgi_rect_is_empty(clip))
         return;
     if (n == 1) {
-        bgi_raster_line(c, clip, xy[0], xy[1], xy[0], xy[1], pen);
+        BGI_RFN(bgi_raster_line)(c, clip, xy[0], xy[1], xy[0], xy[1], pen);
         return;
     }
     bgi_rect bb = bgi_rect_empty();
@@ -275,7 +275,7 @@ void bgi_raster_polyline(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n,
             qsort(pb.v, pb.n, sizeof *pb.v, cmp_off);
             for (size_t i = 0; i < pb.n; i++)
                 if (i == 0 || pb.v[i] != pb.v[i - 1])
-                    c->px[pb.v[i]] ^= pen->color;
+                    bgi__put(bgi__row(c, 0) + pb.v[i], pen->color, BGI_OP_XOR);
         }
         free(pb.v);
     }

@@ -1,5 +1,5 @@
 /* pattern.c - the twelve Borland fill patterns (8 rows, MSB = leftmost pixel). */
-#include "raster.h"
+#include "rast_int.h"
 
 const uint8_t bgi_fill_patterns[12][8] = {
     { 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00 }, /* EMPTY_FILL: all background */
@@ -15,3 +15,14 @@ const uint8_t bgi_fill_patterns[12][8] = {
     { 0x80, 0x00, 0x08, 0x00, 0x80, 0x00, 0x08, 0x00 }, /* WIDE_DOT_FILL */
     { 0x88, 0x00, 0x22, 0x00, 0x88, 0x00, 0x22, 0x00 }, /* CLOSE_DOT_FILL */
 };
+
+/* Byte masks of an 8-bit pattern row: byte i (in memory order) is 0xFF
+ * when column i % 8 is set, i.e. bit 7 - i. Built by the preprocessor so
+ * the table is constant data, not start-up work. */
+#define BYTE_(b, i) (((b) >> (7 - (i)) & 1) ? (uint64_t)0xFF << (8 * (i)) : 0)
+#define MASK_(b) (BYTE_(b, 0) | BYTE_(b, 1) | BYTE_(b, 2) | BYTE_(b, 3) | \
+                  BYTE_(b, 4) | BYTE_(b, 5) | BYTE_(b, 6) | BYTE_(b, 7))
+#define M4_(b) MASK_(b), MASK_((b) + 1), MASK_((b) + 2), MASK_((b) + 3)
+#define M16_(b) M4_(b), M4_((b) + 4), M4_((b) + 8), M4_((b) + 12)
+#define M64_(b) M16_(b), M16_((b) + 16), M16_((b) + 32), M16_((b) + 48)
+const uint64_t bgi__pattern_bytes[256] = { M64_(0), M64_(64), M64_(128), M64_(192) };

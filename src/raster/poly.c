@@ -108,7 +108,7 @@ static bool edge_init(edge *e, int64_t xa, int64_t ya, int64_t xb, int64_t yb, b
     return true;
 }
 
-int bgi_raster_fill_poly(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n, const bgi_paint *p)
+int BGI_RFN(bgi_raster_fill_poly)(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n, const bgi_paint *p)
 {
     clip = bgi__safe_clip(c, clip);
     if (n < 3 || bgi_rect_is_empty(clip))

@@ -15,6 +15,25 @@
 #include <stdint.h>
 #include <string.h>
 
+/*
+ * Files that write cells are compiled once per cell width, with
+ * BGI_CELL_BITS 8 or 32 (meson.build): bgi_pix is then the cell type,
+ * bgi__row() the row of the page's array, and BGI_RFN() gives every
+ * function that raster_fns.h declares (and bgi__span) its width suffix.
+ * The rest of this directory (geometry, no cells) is compiled once.
+ */
+#if defined(BGI_CELL_BITS) && BGI_CELL_BITS == 8
+typedef uint8_t bgi_pix;
+#define BGI_RFN(name) name##_c8
+#define bgi__row bgi_canvas_row8
+#elif defined(BGI_CELL_BITS) && BGI_CELL_BITS == 32
+typedef uint32_t bgi_pix;
+#define BGI_RFN(name) name##_c32
+#define bgi__row bgi_canvas_row32
+#elif defined(BGI_CELL_BITS)
+#error "BGI_CELL_BITS is 8 or 32"
+#endif
+
 #include "raster.h"
 
 __extension__ typedef __int128 bgi_i128;
@@ -72,24 +91,32 @@ BGI_INLINE void bgi__damage(bgi_canvas *c, bgi_rect b)
         bgi_canvas_damage(c, b.x0, b.y0, b.x1, b.y1);
 }
 
+#ifdef BGI_CELL_BITS
 /* One cell written with a write op. `op` is a constant at every call site
  * inside a specialised loop, so the switch folds away. NOT writes the
  * complement of the pen colour (putimage's NOT_PUT copies the inverted
- * source); the BGI layer masks colours to the mode if it wants to. */
-BGI_INLINE void bgi__put(bgi_cell *p, bgi_cell v, int op)
+ * source); the BGI layer masks colours to the mode if it wants to. Values
+ * are cut to the cell width: dispatch.c has made sure they fit. */
+BGI_INLINE void bgi__put(bgi_pix *p, bgi_cell v, int op)
 {
     switch (op) {
-    case BGI_OP_XOR: *p ^= v; break;
-    case BGI_OP_OR: *p |= v; break;
-    case BGI_OP_AND: *p &= v; break;
-    case BGI_OP_NOT: *p = ~v; break;
-    default: *p = v; break;
+    case BGI_OP_XOR: *p = (bgi_pix)(*p ^ v); break;
+    case BGI_OP_OR: *p = (bgi_pix)(*p | v); break;
+    case BGI_OP_AND: *p = (bgi_pix)(*p & v); break;
+    case BGI_OP_NOT: *p = (bgi_pix)~v; break;
+    default: *p = (bgi_pix)v; break;
     }
 }
 
 /* Pre-clipped span (x0 <= x1 inside the canvas row y), patterned: the one
  * inner loop of all area fills. Adds no damage; callers do. */
+#define bgi__span BGI_RFN(bgi__span)
 void bgi__span(bgi_canvas *c, int x0, int x1, int y, const bgi_paint *p);
+#endif
+
+/* Byte masks of the 256 pattern rows (pattern.c): byte i in memory order
+ * is 0xFF when the row's bit 7 - i (column i % 8) is set. */
+extern const uint64_t bgi__pattern_bytes[256];
 
 /* Integer square root: floor(sqrt(n)). */
 uint64_t bgi__isqrt(bgi_u128 n);

@@ -1,15 +1,21 @@
 /* span.c - pixels, horizontal spans and bars: the inner loop of every fill. */
+#include <string.h>
+
 #include "rast_int.h"
 
 /*
- * The span loop. A patterned row has period 8 cells = one 32-byte vector
- * (cells x0..x0+7), so solid and patterned spans alike are stores of one
- * vector, 128 bytes per iteration. GCC's vector extension needs no
- * intrinsics; target_clones builds an AVX2 copy (one 32-byte store per
- * vector) next to the baseline SSE2 one (two 16-byte stores) and picks at
- * load time. memcpy of constant size keeps it free of aliasing questions.
+ * The span loop. A pattern row repeats every 8 cells, so a span is stores
+ * of one 32-byte vector holding whole periods, and the last, partial
+ * vector is stored overlapping the one before (ending exactly at x1) with
+ * the pattern's phase there: no cell-by-cell tail. Byte cells keep a
+ * period in one uint64_t, whose phase shift is a rotation; 32-bit cells
+ * load the vector from a doubled period at the phase's offset. GCC's
+ * vector extension needs no intrinsics; target_clones builds an AVX2 copy
+ * (one 32-byte store per vector) beside the baseline (two 16-byte stores)
+ * and picks at load time. memcpy of constant size keeps it free of
+ * aliasing questions.
  */
-typedef uint32_t bgi_v8 __attribute__((vector_size(32)));
+typedef uint64_t bgi_v4q __attribute__((vector_size(32)));
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 #define BGI_SPAN_CLONES __attribute__((target_clones("avx2", "default")))
@@ -17,66 +23,103 @@ typedef uint32_t bgi_v8 __attribute__((vector_size(32)));
 #define BGI_SPAN_CLONES
 #endif
 
+#if BGI_CELL_BITS == 8 && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+/* v's bytes shifted so that byte 0 is byte k % 8 of v (column phase k). */
+static inline uint64_t phase(uint64_t v, unsigned k)
+{
+    k = (k & 7u) * 8u;
+    return k ? (v >> k) | (v << (64u - k)) : v;
+}
+
 BGI_SPAN_CLONES
 void bgi__span(bgi_canvas *c, int x0, int x1, int y, const bgi_paint *p)
 {
-    bgi_cell *d = bgi_canvas_row(c, y) + x0;
+    uint8_t *d = bgi__row(c, y) + x0;
     size_t n = (size_t)(x1 - x0) + 1;
     unsigned bits = p->pattern ? p->pattern[y & 7] : 0xFFu;
-    bgi_cell cells[8];
-
     if (bits == 0xFFu || bits == 0u) {
-        bgi_cell v = bits ? p->color : p->bkcolor;
-        if (n < 8) {
-            for (size_t i = 0; i < n; i++)
-                d[i] = v;
-            return;
+        memset(d, (int)(uint8_t)(bits ? p->color : p->bkcolor), n);
+        return;
+    }
+    const uint64_t ones = 0x0101010101010101ull, m = bgi__pattern_bytes[bits];
+    const uint64_t v0 = (m & ((uint8_t)p->color * ones)) | (~m & ((uint8_t)p->bkcolor * ones));
+    uint64_t v = phase(v0, (unsigned)x0);
+    if (n >= 32) {
+        bgi_v4q P = { v, v, v, v };
+        uint8_t *e = d + n - 32;
+        uint64_t t = phase(v0, (unsigned)x1 + 1u - 32u);
+        bgi_v4q T = { t, t, t, t };
+        for (; d + 128 <= e; d += 128) {
+            memcpy(d, &P, 32);
+            memcpy(d + 32, &P, 32);
+            memcpy(d + 64, &P, 32);
+            memcpy(d + 96, &P, 32);
         }
-        for (int i = 0; i < 8; i++)
-            cells[i] = v;
+        for (; d < e; d += 32)
+            memcpy(d, &P, 32);
+        memcpy(e, &T, 32);
+    } else if (n >= 8) {
+        uint8_t *e = d + n - 8;
+        uint64_t t = phase(v0, (unsigned)x1 + 1u - 8u);
+        for (; d < e; d += 8)
+            memcpy(d, &v, 8);
+        memcpy(e, &t, 8);
     } else {
-        /* MSB is canvas column x%8 == 0: element i is column x0 + i. */
-        for (int i = 0; i < 8; i++) {
-            unsigned col = (unsigned)(x0 + i) & 7u;
-            cells[i] = ((bits >> (7u - col)) & 1u) ? p->color : p->bkcolor;
-        }
+        for (size_t i = 0; i < n; i++, v >>= 8)
+            d[i] = (uint8_t)v;
     }
-    bgi_v8 P;
-    memcpy(&P, cells, sizeof P);
-    while (n >= 32) {
-        memcpy(d, &P, 32);
-        memcpy(d + 8, &P, 32);
-        memcpy(d + 16, &P, 32);
-        memcpy(d + 24, &P, 32);
-        d += 32;
-        n -= 32;
-    }
-    while (n >= 8) {
-        memcpy(d, &P, 32);
-        d += 8;
-        n -= 8;
-    }
-    /* 0..7 cells left, phase 0 again: a short loop the compiler keeps inline */
-    for (size_t i = 0; i < n; i++)
-        d[i] = P[i];
 }
+#else
+BGI_SPAN_CLONES
+void bgi__span(bgi_canvas *c, int x0, int x1, int y, const bgi_paint *p)
+{
+    bgi_pix *d = bgi__row(c, y) + x0;
+    size_t n = (size_t)(x1 - x0) + 1;
+    unsigned bits = p->pattern ? p->pattern[y & 7] : 0xFFu;
+    /* cells of columns 0..7, twice: a vector at column x starts at x % 8 */
+    bgi_pix per[16 + 32 / sizeof(bgi_pix)];
+    for (unsigned i = 0; i < 8; i++)
+        per[i] = per[i + 8] = (bgi_pix)(((bits >> (7u - i)) & 1u) ? p->color : p->bkcolor);
+    const size_t vn = 32 / sizeof(bgi_pix); /* cells per vector: a multiple of 8 */
+    for (size_t i = 16; i < sizeof per / sizeof *per; i++)
+        per[i] = per[i - 8];
+    if (n >= vn) {
+        bgi_v4q P, T;
+        memcpy(&P, per + ((unsigned)x0 & 7u), 32);
+        bgi_pix *e = d + n - vn;
+        memcpy(&T, per + (((unsigned)x1 + 1u - (unsigned)vn) & 7u), 32);
+        for (; d + 4 * vn <= e; d += 4 * vn) {
+            memcpy(d, &P, 32);
+            memcpy(d + vn, &P, 32);
+            memcpy(d + 2 * vn, &P, 32);
+            memcpy(d + 3 * vn, &P, 32);
+        }
+        for (; d < e; d += vn)
+            memcpy(d, &P, 32);
+        memcpy(e, &T, 32);
+    } else {
+        for (size_t i = 0; i < n; i++)
+            d[i] = per[((unsigned)x0 + i) & 7u];
+    }
+}
+#endif
 
-void bgi_raster_pixel(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell color, int op)
+void BGI_RFN(bgi_raster_pixel)(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell color, int op)
 {
     clip = bgi__safe_clip(c, clip);
     if (x < clip.x0 || x > clip.x1 || y < clip.y0 || y > clip.y1)
         return;
-    bgi__put(bgi_canvas_row(c, (int)y) + x, color, op);
+    bgi__put(bgi__row(c, (int)y) + x, color, op);
     bgi_canvas_damage(c, (int)x, (int)y, (int)x, (int)y);
 }
 
-void bgi_raster_hspan(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t x1, int64_t y, const bgi_paint *p)
+void BGI_RFN(bgi_raster_hspan)(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t x1, int64_t y, const bgi_paint *p)
 {
-    bgi_raster_bar(c, clip, x0, y, x1, y, p);
+    BGI_RFN(bgi_raster_bar)(c, clip, x0, y, x1, y, p);
 }
 
-void bgi_raster_bar(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_t x1, int64_t y1,
-                    const bgi_paint *p)
+void BGI_RFN(bgi_raster_bar)(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_t x1, int64_t y1,
+                             const bgi_paint *p)
 {
     clip = bgi__safe_clip(c, clip);
     if (x0 > x1) {

@@ -17,27 +17,37 @@ static int64_t floordiv(int64_t a, int64_t b) /* b > 0 */
     return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
-static void fill_block(bgi_canvas *c, int x, int y, int size, bgi_cell color)
+/* The blitters are inlined twice, once per cell width of the page (`wide`
+ * is a constant in each copy), so the pixel loops never test it. */
+#define BLIT_INLINE static inline __attribute__((always_inline))
+
+BLIT_INLINE void put(bgi_canvas *c, int x, int y, bgi_cell color, bool wide)
 {
-    for (int k = 0; k < size; k++) {
-        bgi_cell *p = bgi_canvas_row(c, y + k) + x;
+    if (wide)
+        bgi_canvas_row32(c, y)[x] = color;
+    else
+        bgi_canvas_row8(c, y)[x] = (uint8_t)color;
+}
+
+BLIT_INLINE void fill_block(bgi_canvas *c, int x, int y, int size, bgi_cell color, bool wide)
+{
+    for (int k = 0; k < size; k++)
         for (int m = 0; m < size; m++)
-            p[m] = color;
-    }
+            put(c, x + m, y + k, color, wide);
 }
 
 /* A whole character cell at (x, y), known to be inside the canvas. */
-static void blit_char(bgi_canvas *c, const uint8_t *glyph, int x, int y, int size, int dir, bgi_cell color)
+BLIT_INLINE void blit_char(bgi_canvas *c, const uint8_t *glyph, int x, int y, int size, int dir, bgi_cell color,
+                           bool wide)
 {
     if (dir == 0 && size == 1) {
         for (int r = 0; r < 8; r++) {
             unsigned bits = glyph[r];
             if (!bits)
                 continue;
-            bgi_cell *p = bgi_canvas_row(c, y + r) + x;
             for (int b = 0; b < 8; b++)
                 if (bits & (0x80u >> b))
-                    p[b] = color;
+                    put(c, x + b, y + r, color, wide);
         }
         return;
     }
@@ -50,9 +60,9 @@ static void blit_char(bgi_canvas *c, const uint8_t *glyph, int x, int y, int siz
              * counter-clockwise): glyph right is screen up, glyph down is
              * screen right, so (b, r) goes to (r, 7 - b). */
             if (dir == 0)
-                fill_block(c, x + b * size, y + r * size, size, color);
+                fill_block(c, x + b * size, y + r * size, size, color, wide);
             else
-                fill_block(c, x + r * size, y + (7 - b) * size, size, color);
+                fill_block(c, x + r * size, y + (7 - b) * size, size, color, wide);
         }
     }
 }
@@ -62,13 +72,12 @@ static void blit_char_clipped(bgi_canvas *c, const uint8_t *glyph, int64_t x, in
                               bgi_rect r, bgi_cell color)
 {
     for (int sy = r.y0; sy <= r.y1; sy++) {
-        bgi_cell *p = bgi_canvas_row(c, sy);
         int cy = (int)((sy - y) / size);
         for (int sx = r.x0; sx <= r.x1; sx++) {
             int cx = (int)((sx - x) / size);
             int gx = dir == 0 ? cx : 7 - cy, gy = dir == 0 ? cy : cx;
             if (glyph[gy] & (0x80u >> gx))
-                p[sx] = color;
+                bgi_canvas_set(c, sx, sy, color);
         }
     }
 }
@@ -76,7 +85,7 @@ static void blit_char_clipped(bgi_canvas *c, const uint8_t *glyph, int64_t x, in
 bool bgi_text_bitmap_draw(bgi_canvas *c, bgi_rect clip, bool whole_chars, int64_t x, int64_t y,
                           const unsigned char *s, size_t n, int size, int dir, bgi_cell color)
 {
-    if (n == 0 || bgi_rect_is_empty(clip))
+    if (n == 0 || bgi_rect_is_empty(clip) || !bgi_canvas_fit(c, color))
         return false;
     if (size < 1)
         size = 1;
@@ -126,8 +135,10 @@ bool bgi_text_bitmap_draw(bgi_canvas *c, bgi_rect clip, bool whole_chars, int64_
                           (int)(cx + cw - 1 < clip.x1 ? cx + cw - 1 : clip.x1),
                           (int)(cy + cw - 1 < clip.y1 ? cy + cw - 1 : clip.y1) };
         bool inside = cx >= clip.x0 && cy >= clip.y0 && cx + cw - 1 <= clip.x1 && cy + cw - 1 <= clip.y1;
-        if (inside)
-            blit_char(c, glyph, (int)cx, (int)cy, size, dir, color);
+        if (inside && c->wide)
+            blit_char(c, glyph, (int)cx, (int)cy, size, dir, color, true);
+        else if (inside)
+            blit_char(c, glyph, (int)cx, (int)cy, size, dir, color, false);
         else if (!whole_chars)
             blit_char_clipped(c, glyph, cx, cy, size, dir, cell, color);
         else

@@ -42,7 +42,7 @@ static unsigned long long page_checksum(void)
     unsigned long long h = 1469598103934665603ull;
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++) {
-            h ^= bgi_canvas_row(c, y)[x];
+            h ^= bgi_canvas_get(c, x, y);
             h *= 1099511628211ull;
         }
     return h;
@@ -171,7 +171,7 @@ static size_t canvas_bytes;
 static void w_memset(long n)
 {
     for (long i = 0; i < n; i++)
-        memset(canvas()->px, (int)(i & 15), canvas_bytes);
+        memset(canvas()->px8, (int)(i & 15), canvas_bytes);
 }
 
 /* The plain loop: one store per pixel at precomputed addresses. */
@@ -179,10 +179,10 @@ static uint32_t *offs;
 static long noffs, offs_ops;
 static void w_plain(long n)
 {
-    bgi_cell *px = canvas()->px;
+    uint8_t *px = canvas()->px8;
     for (long r = 0; r < n / offs_ops; r++)
         for (long i = 0; i < noffs; i++)
-            px[offs[i]] = (bgi_cell)(i & 15);
+            px[offs[i]] = (uint8_t)(i & 15);
 }
 
 static long add_off(long k, int x, int y)
@@ -351,8 +351,8 @@ int main(int argc, char **argv)
     initgraph(&gd, &gm, "");
     if (graphresult() != grOk)
         return 1;
-    canvas_bytes = (size_t)canvas()->w * (size_t)canvas()->h * sizeof(bgi_cell);
-    printf("640x480 canvas of %zu-byte cells; best of 3 runs each\n", sizeof(bgi_cell));
+    canvas_bytes = (size_t)canvas()->w * (size_t)canvas()->h;
+    printf("640x480 canvas of 1-byte cells (pages that use COLOR() get 4-byte cells); best of 3 runs each\n");
 
     double memset_rate = best_rate(w_memset, count(2000));
     report("memset", memset_rate, 0, 0, NULL);

@@ -91,9 +91,9 @@ static void fill_page(bgi_canvas *c, uint32_t seed)
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++) {
             uint32_t v = (uint32_t)(x * 7 + y * 13) + seed;
-            bgi_canvas_row(c, y)[x] = (x + y) % 5 == 0
+            bgi_canvas_store(c, x, y, (x + y) % 5 == 0
                                           ? (bgi_cell)(BAREBGI_RGB_FLAG | ((v * 2654435761u) & 0xffffff))
-                                          : (bgi_cell)(v & 0xff);
+                                          : (bgi_cell)(v & 0xff));
         }
 }
 
@@ -144,7 +144,7 @@ static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int 
                 ly = ly >= 0 ? ly / sc : -1;
                 if (inside && lx >= rr.x0 && lx <= rr.x1 && ly >= rr.y0 && ly <= rr.y1) {
                     uint8_t px[4];
-                    ref_bytes(f, cell_rgb(bgi_canvas_row(&page, ly)[lx], lut), px);
+                    ref_bytes(f, cell_rgb(bgi_canvas_get(&page, lx, ly), lut), px);
                     want = px[xb % (size_t)bpp];
                 } else if (!inside && borders) {
                     want = 0;

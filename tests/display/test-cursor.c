@@ -42,9 +42,9 @@ static void fill_page(bgi_canvas *c, uint32_t seed)
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++) {
             uint32_t v = (uint32_t)(x * 7 + y * 13) + seed;
-            bgi_canvas_row(c, y)[x] = (x + y) % 5 == 0
+            bgi_canvas_store(c, x, y, (x + y) % 5 == 0
                                           ? (bgi_cell)(BAREBGI_RGB_FLAG | ((v * 2654435761u) & 0xffffff))
-                                          : (bgi_cell)(v & 0xff);
+                                          : (bgi_cell)(v & 0xff));
         }
 }
 
@@ -59,7 +59,7 @@ static uint32_t want_rgb(const bgi_canvas *page, const uint32_t *lut, bool shown
         if (c == '.')
             return 0xffffff;
     }
-    bgi_cell c = bgi_canvas_row(page, ly)[lx];
+    bgi_cell c = bgi_canvas_get(page, lx, ly);
     return (c & BAREBGI_RGB_FLAG) ? (c & 0xffffff) : lut[c & 0xff];
 }
 
@@ -106,13 +106,14 @@ static void run(bgi_pixfmt f, int scale, const uint32_t *lut)
     bgi_convert_borders(&cv);
     bgi_rect all = { 0, 0, LW - 1, LH - 1 };
     bgi_cursor_drawn cur = { false, 0, 0 };
-    size_t cells = sizeof(bgi_cell) * (size_t)page.stride * (size_t)LH;
-    memcpy(copy.px, page.px, cells);
+    size_t cells = bgi_canvas_cell_size(&page) * (size_t)page.stride * (size_t)LH;
+    CHECK(bgi_canvas_fit(&copy, page.wide ? BAREBGI_RGB_FLAG : 0), "copy canvas as wide as the page");
+    memcpy(bgi_canvas_row_bytes(&copy, 0), bgi_canvas_row_bytes(&page, 0), cells);
 
     /* the whole page with the cursor at 5,4 */
     bgi_convert_with_cursor(&cv, &page, lut, all, &cur, true, 5, 4);
     compare(&cv, &page, lut, true, 5, 4, "first present");
-    CHECK(memcmp(copy.px, page.px, cells) == 0, "page cells written by the overlay");
+    CHECK(memcmp(bgi_canvas_row_bytes(&copy, 0), bgi_canvas_row_bytes(&page, 0), cells) == 0, "page cells written by the overlay");
 
     /* a move, nothing drawn: only the two cursor rectangles are converted */
     memset(cv.dlut, 0, sizeof cv.dlut);
@@ -125,12 +126,12 @@ static void run(bgi_pixfmt f, int scale, const uint32_t *lut)
     /* the page changes under the cursor: the cursor stays on top */
     for (int y = 12; y < 16; y++)
         for (int x = 18; x < 26; x++)
-            bgi_canvas_row(&page, y)[x] = (bgi_cell)(BAREBGI_RGB_FLAG | 0x123456);
+            bgi_canvas_store(&page, x, y, (bgi_cell)(BAREBGI_RGB_FLAG | 0x123456));
     bgi_convert_with_cursor(&cv, &page, lut, (bgi_rect){ 18, 12, 25, 15 }, &cur, true, 20, 10);
     compare(&cv, &page, lut, true, 20, 10, "damage under the cursor");
 
     /* damage elsewhere while the cursor moves to the corner (clipped there) */
-    bgi_canvas_row(&page, 1)[30] = 3;
+    bgi_canvas_store(&page, 30, 1, 3);
     bgi_convert_with_cursor(&cv, &page, lut, (bgi_rect){ 30, 1, 30, 1 }, &cur, true, LW - 3, LH - 2);
     compare(&cv, &page, lut, true, LW - 3, LH - 2, "clipped at the corner");
 

@@ -30,7 +30,7 @@ static int shows(int col, int row, unsigned char ch, int fg, int bg)
     for (int r = 0; r < 8; r++)
         for (int i = 0; i < 8; i++) {
             bgi_cell want = (bgi_font8x8[ch][r] & (0x80 >> i)) ? (bgi_cell)fg : (bgi_cell)bg;
-            if (bgi_canvas_row(&page, row * 8 + r)[col * 8 + i] != want)
+            if (bgi_canvas_get(&page, col * 8 + i, row * 8 + r) != want)
                 return 0;
         }
     return 1;
@@ -72,7 +72,7 @@ int main(void)
      * the new last row is in the background colour */
     CHECK(shows(79, 58, 'Q', 14, 1));
     CHECK(shows(0, 0, 'a', 7, 0)); /* row 1 moved to row 0 */
-    CHECK(bgi_canvas_row(&page, 479)[0] == 1);
+    CHECK(bgi_canvas_get(&page, 0, 479) == 1);
     CHECK(bgi_textlayer_wherex(&t) == 1 && bgi_textlayer_wherey(&t) == 60);
     bgi_textlayer_gotoxy(&t, 0, 5); /* outside: ignored */
     CHECK(bgi_textlayer_wherex(&t) == 1 && bgi_textlayer_wherey(&t) == 60);
@@ -80,7 +80,7 @@ int main(void)
     bgi_textlayer_cputs(&t, "ok");
     CHECK(shows(9, 2, 'o', 14, 1) && bgi_textlayer_wherex(&t) == 12);
     bgi_textlayer_clrscr(&t);
-    CHECK(bgi_canvas_row(&page, 0)[0] == 1 && bgi_canvas_row(&page, 479)[639] == 1);
+    CHECK(bgi_canvas_get(&page, 0, 0) == 1 && bgi_canvas_get(&page, 639, 479) == 1);
     CHECK(bgi_textlayer_wherex(&t) == 1 && bgi_textlayer_wherey(&t) == 1);
     bgi_textlayer_textcolor(&t, 15);
     bgi_textlayer_textbackground(&t, 0);

@@ -52,7 +52,7 @@ static void make_lut(void)
         lut[i] = i < 16 ? ega[i] : (uint32_t)((i * 0x010305u) & 0xffffff);
 }
 
-static void put(bgi_canvas *c, int x, int y, bgi_cell v) { bgi_canvas_row(c, y)[x] = v; }
+static void put(bgi_canvas *c, int x, int y, bgi_cell v) { bgi_canvas_store(c, x, y, v); }
 
 static void rect(bgi_canvas *c, int x0, int y0, int x1, int y1, bgi_cell v)
 {
@@ -129,7 +129,7 @@ static int write_ppm(const bgi_canvas *c, const char *path)
     fprintf(f, "P6\n%d %d\n255\n", c->w, c->h);
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++) {
-            bgi_cell v = bgi_canvas_row(c, y)[x];
+            bgi_cell v = bgi_canvas_get(c, x, y);
             uint32_t rgb = (v & BAREBGI_RGB_FLAG) ? (v & 0xffffff) : lut[v & 0xff];
             fputc((int)(rgb >> 16) & 0xff, f);
             fputc((int)(rgb >> 8) & 0xff, f);

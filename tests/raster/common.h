@@ -47,16 +47,23 @@ static inline bgi_canvas t_canvas(int w, int h)
         fprintf(stderr, "canvas alloc failed\n");
         exit(2);
     }
+#ifdef T_WIDE
+    /* the same tests on 32-bit cells (a page that once held a COLOR()) */
+    if (bgi_canvas_widen(&c) != 0) {
+        fprintf(stderr, "canvas alloc failed\n");
+        exit(2);
+    }
+#endif
     return c;
 }
 static inline void t_clear(bgi_canvas *c, bgi_cell v)
 {
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++)
-            bgi_canvas_row(c, y)[x] = v;
+            bgi_canvas_store(c, x, y, v);
     c->dirty = bgi_rect_empty();
 }
-static inline bgi_cell t_get(const bgi_canvas *c, int x, int y) { return bgi_canvas_row(c, y)[x]; }
+static inline bgi_cell t_get(const bgi_canvas *c, int x, int y) { return bgi_canvas_get(c, x, y); }
 static inline bgi_rect t_full(const bgi_canvas *c)
 {
     bgi_rect r = { 0, 0, c->w - 1, c->h - 1 };

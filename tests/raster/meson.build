@@ -1,9 +1,13 @@
-# Raster room tests: exact small scenes and randomised properties.
+# Raster room tests: exact small scenes and randomised properties, on byte
+# cells and again on 32-bit cells (T_WIDE: every test canvas widened first).
 raster_tests = ['span', 'line', 'ellipse', 'poly', 'flood', 'nomem']
 foreach t : raster_tests
-  exe = executable('test_raster_' + t, 'test_' + t + '.c',
-    include_directories : [internal_inc, public_inc, config_inc],
-    link_with : libbarebgi.get_static_lib(),
-    dependencies : lib_deps)
-  test('raster_' + t, exe, suite : 'raster', timeout : 60)
+  foreach w : [['', []], ['-wide', ['-DT_WIDE=1']]]
+    exe = executable('test_raster_' + t + w[0], 'test_' + t + '.c',
+      c_args : w[1],
+      include_directories : [internal_inc, public_inc, config_inc],
+      link_with : libbarebgi.get_static_lib(),
+      dependencies : lib_deps)
+    test('raster_' + t + w[0], exe, suite : 'raster', timeout : 60)
+  endforeach
 endforeach

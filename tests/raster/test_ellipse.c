@@ -512,7 +512,7 @@ static void test_midpoint_circle(void)
         while (x <= y) {
             const int oct[8][2] = { { x, y }, { y, x }, { -x, y }, { -y, x }, { x, -y }, { y, -x }, { -x, -y }, { -y, -x } };
             for (int k = 0; k < 8; k++)
-                bgi_canvas_row(&mid, C + oct[k][1])[C + oct[k][0]] = 1;
+                bgi_canvas_store(&mid, C + oct[k][0], C + oct[k][1], 1);
             if (d < 0) {
                 d += 2 * x + 3;
             } else {
@@ -526,7 +526,7 @@ static void test_midpoint_circle(void)
         t_clear(&ours, 0);
         bgi_raster_ellipse_arc(&ours, t_rect(0, 0, w - 1, w - 2), C, C, r, r, 0, 360, &cp);
         for (int x2 = 0; x2 < w; x2++)
-            bgi_canvas_row(&ours, w - 1)[x2] = t_get(&mid, x2, w - 1);
+            bgi_canvas_store(&ours, x2, w - 1, t_get(&mid, x2, w - 1));
         CHECK(t_hash(&ours) == t_hash(&mid), "r %d: clipped differs from the midpoint circle", r);
         bgi_canvas_free(&ours);
         bgi_canvas_free(&mid);
@@ -574,7 +574,7 @@ static void test_xor_restore(void)
     bgi_canvas c = t_canvas(W, H);
     for (int it = 0; it < 800; it++) {
         for (int i = 0; i < W * H; i++)
-            bgi_canvas_row(&c, i / W)[i % W] = (bgi_cell)(t_rand() & 15);
+            bgi_canvas_store(&c, i % W, i / W, (bgi_cell)(t_rand() & 15));
         uint32_t before = t_hash(&c);
         int64_t a = t_range(0, 80), b = it % 2 ? a : t_range(0, 80), cx = t_range(-20, W + 20), cy = t_range(-20, H + 20);
         int s = (int)t_range(-360, 360), e = it % 3 ? (int)t_range(-360, 720) : s + 360;

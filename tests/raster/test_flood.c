@@ -51,11 +51,12 @@ static void test_random(void)
         t_clear(&c, 0);
         int dens = (int)t_range(0, 45);
         for (int i = 0; i < W * H; i++)
-            bgi_canvas_row(&c, i / W)[i % W] = t_range(0, 99) < dens ? (bgi_cell)t_range(0, 4) : 0;
+            bgi_canvas_store(&c, i % W, i / W, t_range(0, 99) < dens ? (bgi_cell)t_range(0, 4) : 0);
         bgi_pen pen = { border, 0xFFFF, 1, BGI_OP_COPY };
         for (int k = 0; k < (int)t_range(0, 6); k++)
             bgi_raster_line(&c, t_full(&c), t_range(0, W), t_range(0, H), t_range(0, W), t_range(0, H), &pen);
-        memcpy(orig.px, c.px, sizeof(bgi_cell) * W * H);
+        for (int i = 0; i < W * H; i++)
+            bgi_canvas_store(&orig, i % W, i / W, t_get(&c, i % W, i / W));
         c.dirty = bgi_rect_empty();
         bgi_rect clip = it % 2 ? t_full(&c) : t_rect((int)t_range(0, 30), (int)t_range(0, 20), (int)t_range(30, W - 1), (int)t_range(25, H - 1));
         int sx = (int)t_range(-2, W + 1), sy = (int)t_range(-2, H + 1);
@@ -122,7 +123,7 @@ static void test_big(void)
         int gap_top = (x / 8) % 2;
         for (int y = 0; y < N; y++)
             if (gap_top ? y > 2 : y < N - 3)
-                bgi_canvas_row(&c, y)[x] = 9;
+                bgi_canvas_store(&c, x, y, 9);
     }
     bgi_paint p = { 5, 6, bgi_fill_patterns[9] };
     CHECK(bgi_raster_flood(&c, t_full(&c), 1, 1, 9, &p) == 0, "big rc");

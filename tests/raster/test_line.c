@@ -294,7 +294,7 @@ static void test_thick_xor(void)
         /* XOR twice restores */
         t_clear(&c, 5);
         for (int i = 0; i < 40; i++)
-            bgi_canvas_row(&c, (int)t_range(0, H - 1))[t_range(0, W - 1)] = (bgi_cell)t_range(0, 15);
+            bgi_canvas_store(&c, t_range(0, W - 1), (int)t_range(0, H - 1), (bgi_cell)t_range(0, 15));
         uint32_t before = t_hash(&c);
         bgi_raster_line(&c, clip, x0, y0, x1, y1, &thick);
         bgi_raster_line(&c, clip, x0, y0, x1, y1, &thick);

@@ -11,6 +11,8 @@ static const uint8_t expect_patterns[12][8] = {
 };
 
 /* The pattern rule, written out: row y%8, bit 7 - x%8. */
+#define BAREBGI_RGB_TEST_FG 0x04abcdefu /* a true colour cell (RGB flag set) */
+
 static bgi_cell pat_ref(const uint8_t *pat, bgi_cell fg, bgi_cell bg, int x, int y)
 {
     if (!pat)
@@ -120,11 +122,45 @@ static void test_pixel_ops(void)
     bgi_canvas_free(&c);
 }
 
+/* Every start phase and every length up to past the unrolled loop, on
+ * each pattern row kind: the vector stores, their overlapping last store
+ * and the short cases must put exactly the pattern there and nothing
+ * beside it. */
+static void test_all_spans(void)
+{
+    enum { W = 300 };
+    bgi_canvas c = t_canvas(W, 8);
+    static const uint8_t rows[8] = { 0x00, 0xFF, 0x80, 0x01, 0x5A, 0xC3, 0x7E, 0x96 };
+#ifdef T_WIDE
+    const bgi_cell fg = BAREBGI_RGB_TEST_FG, bg = 0x12345678u;
+#else
+    const bgi_cell fg = 201, bg = 13;
+#endif
+    bgi_paint p = { fg, bg, rows };
+    int bad = 0;
+    for (int x0 = 0; x0 < 16; x0++)
+        for (int n = 1; x0 + n + 1 < W; n++) {
+            t_clear(&c, 7);
+            for (int y = 0; y < 8; y++)
+                bgi_raster_hspan(&c, t_full(&c), x0 + 1, x0 + n, y, &p);
+            for (int y = 0; y < 8; y++)
+                for (int x = 0; x < W; x++) {
+                    bgi_cell e = x > x0 && x <= x0 + n ? pat_ref(rows, fg, bg, x, y) : 7;
+                    if (t_get(&c, x, y) != e && bad++ < 5)
+                        fprintf(stderr, "span x0=%d n=%d: cell (%d,%d) is %#x, not %#x\n", x0 + 1, n, x, y,
+                                (unsigned)t_get(&c, x, y), (unsigned)e);
+                }
+        }
+    CHECK(bad == 0, "%d wrong cells in spans of every phase and length", bad);
+    bgi_canvas_free(&c);
+}
+
 int main(void)
 {
     test_table();
     test_fixed_bar();
     test_random_bars();
     test_pixel_ops();
+    test_all_spans();
     return t_finish("raster_span");
 }

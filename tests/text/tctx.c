@@ -46,7 +46,7 @@ void tctx_free(struct bgi *g)
 void tctx_clear(struct bgi *g)
 {
     bgi_canvas *c = &g->pages[0];
-    memset(c->px, 0, (size_t)c->stride * (size_t)c->h * sizeof(bgi_cell));
+    bgi_canvas_clear(c, 0);
     c->dirty = bgi_rect_empty();
 }
 
@@ -56,7 +56,7 @@ uint32_t tctx_checksum(const struct bgi *g)
     uint32_t hsh = 2166136261u;
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++) {
-            bgi_cell v = bgi_canvas_row(c, y)[x];
+            bgi_cell v = bgi_canvas_get(c, x, y);
             for (int i = 0; i < 4; i++) {
                 hsh ^= (v >> (8 * i)) & 0xFF;
                 hsh *= 16777619u;
@@ -72,7 +72,7 @@ long tctx_count(const struct bgi *g, bgi_rect *box)
     bgi_rect b = bgi_rect_empty();
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++)
-            if (bgi_canvas_row(c, y)[x]) {
+            if (bgi_canvas_get(c, x, y)) {
                 bgi_rect p = { x, y, x, y };
                 b = bgi_rect_union(b, p);
                 n++;
@@ -106,7 +106,7 @@ void tctx_png(const struct bgi *g, const char *name)
     unsigned char *row = malloc((size_t)c->w);
     for (int y = 0; y < c->h; y++) {
         for (int x = 0; x < c->w; x++) {
-            bgi_cell v = bgi_canvas_row(c, y)[x];
+            bgi_cell v = bgi_canvas_get(c, x, y);
             row[x] = v == 0 ? 0 : v == 15 ? 255 : (unsigned char)(64 + 12 * (v & 15));
         }
         png_write_row(png, row);

@@ -38,7 +38,7 @@ void tctx_clear(struct bgi *g);
 uint32_t tctx_checksum(const struct bgi *g);
 /* Number of cells != 0, and their bounding box (empty if none). */
 long tctx_count(const struct bgi *g, bgi_rect *box);
-static inline bgi_cell tctx_px(const struct bgi *g, int x, int y) { return bgi_canvas_row(&g->pages[0], y)[x]; }
+static inline bgi_cell tctx_px(const struct bgi *g, int x, int y) { return bgi_canvas_get(&g->pages[0], x, y); }
 /* With TEXT_PNG_DIR set, writes the page there as NAME.png (cells != 0 white). */
 void tctx_png(const struct bgi *g, const char *name);
 /* Exit status for main. */

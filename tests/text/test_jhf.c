@@ -46,7 +46,7 @@ static int load_str(const char *s)
 static void exercise(const bgi_stroke_font *f)
 {
     static bgi_canvas c;
-    if (!c.px)
+    if (!c.px8)
         bgi_canvas_init(&c, 64, 48);
     unsigned char all[256];
     for (int i = 0; i < 255; i++)

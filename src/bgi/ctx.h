@@ -44,6 +44,7 @@ struct bgi {
     int color, bkcolor;
     int cpx, cpy;                  /* current position, viewport-relative */
     int vp_left, vp_top, vp_right, vp_bottom, vp_clip;
+    bgi_rect clip;                 /* the viewport when clipping, else the screen (bgi_viewport_set) */
     int linestyle, thickness, writemode;
     unsigned upattern;
     int fillpattern, fillcolor;

@@ -9,23 +9,32 @@
 
 #include "internal.h"
 
+/* putpixel's rare cases: a true colour, or a page of 32-bit cells. */
+static __attribute__((noinline)) void put_wide(struct bgi *g, bgi_canvas *p, int x, int y, int color)
+{
+    if (!bgi_canvas_store(p, x, y, bgi_color_cell(g, color)))
+        return;
+    bgi_canvas_damage(p, x, y, x, y);
+    bgi_drawn(g);
+}
+
 BGI_EXPORT void bgi_putpixel(struct bgi *g, int x, int y, int color)
 {
     if (!bgi_ready(g))
         return;
+    /* putpixel is the hottest call of lab programs: one range test per
+     * axis (unsigned compare of the offset into the clip), a byte store,
+     * and the damage kept inline */
+    const bgi_rect c = g->clip;
     int64_t cx = bgi_cx(g, x), cy = bgi_cy(g, y);
-    bgi_rect c = bgi_clip(g);
-    if (cx < c.x0 || cx > c.x1 || cy < c.y0 || cy > c.y1)
+    if ((uint64_t)(cx - c.x0) > (uint64_t)(c.x1 - c.x0) || (uint64_t)(cy - c.y0) > (uint64_t)(c.y1 - c.y0))
         return;
     bgi_canvas *p = bgi_active(g);
-    bgi_cell v = bgi_color_cell(g, color);
-    if (!p->wide && bgi_cell_narrow(v))
-        bgi_canvas_row8(p, (int)cy)[cx] = (uint8_t)v;
-    else if (bgi_canvas_fit(p, v))
-        bgi_canvas_set(p, (int)cx, (int)cy, v);
-    else
+    if ((color & BAREBGI_RGB_FLAG) || p->wide) {
+        put_wide(g, p, (int)cx, (int)cy, color);
         return;
-    /* Inline damage: putpixel is the hottest call of lab programs. */
+    }
+    bgi_canvas_row8(p, (int)cy)[cx] = (uint8_t)(color & g->maxcolor);
     bgi_rect *d = &p->dirty;
     if (d->x0 > d->x1) {
         d->x0 = d->x1 = (int)cx;

@@ -34,11 +34,7 @@ BGI_EXPORT void bgi_graphdefaults(struct bgi *g)
 {
     if (!bgi_ready(g))
         return;
-    g->vp_left = 0;
-    g->vp_top = 0;
-    g->vp_right = g->w - 1;
-    g->vp_bottom = g->h - 1;
-    g->vp_clip = 1;
+    bgi_viewport_set(g, 0, 0, g->w - 1, g->h - 1, true);
     g->cpx = g->cpy = 0;
     g->color = g->maxcolor;
     g->bkcolor = 0;

@@ -36,14 +36,9 @@ static inline bgi_canvas *bgi_active(struct bgi *g) { return &g->pages[g->active
 
 /* The clip rectangle in canvas coordinates: the viewport when clipping is on,
  * else the whole screen. */
-static inline bgi_rect bgi_clip(const struct bgi *g)
-{
-    bgi_rect screen = { 0, 0, g->w - 1, g->h - 1 };
-    if (!g->vp_clip)
-        return screen;
-    bgi_rect vp = { g->vp_left, g->vp_top, g->vp_right, g->vp_bottom };
-    return bgi_rect_intersect(vp, screen);
-}
+static inline bgi_rect bgi_clip(const struct bgi *g) { return g->clip; }
+/* Sets the viewport (already checked to be on the screen) and the clip. */
+void bgi_viewport_set(struct bgi *g, int left, int top, int right, int bottom, bool clip);
 
 /* Viewport-relative to canvas coordinates, exact for any int. */
 static inline int64_t bgi_cx(const struct bgi *g, int x) { return (int64_t)g->vp_left + x; }

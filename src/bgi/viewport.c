@@ -12,12 +12,20 @@ BGI_EXPORT void bgi_setviewport(struct bgi *g, int left, int top, int right, int
         bgi_seterr(g, grError);
         return;
     }
+    bgi_viewport_set(g, left, top, right, bottom, clip != 0);
+    g->cpx = g->cpy = 0;
+}
+
+void bgi_viewport_set(struct bgi *g, int left, int top, int right, int bottom, bool clip)
+{
     g->vp_left = left;
     g->vp_top = top;
     g->vp_right = right;
     g->vp_bottom = bottom;
-    g->vp_clip = clip != 0;
-    g->cpx = g->cpy = 0;
+    g->vp_clip = clip;
+    /* computed here once, not by every drawing call */
+    bgi_rect screen = { 0, 0, g->w - 1, g->h - 1 }, vp = { left, top, right, bottom };
+    g->clip = clip ? bgi_rect_intersect(vp, screen) : screen;
 }
 
 BGI_EXPORT void bgi_getviewsettings(struct bgi *g, struct viewporttype *vp)

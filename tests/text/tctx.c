@@ -19,10 +19,7 @@ struct bgi *tctx_new(int w, int h)
     g->h = h;
     g->maxcolor = 15;
     g->color = 15;
-    g->vp_left = g->vp_top = 0;
-    g->vp_right = w - 1;
-    g->vp_bottom = h - 1;
-    g->vp_clip = 1;
+    bgi_viewport_set(g, 0, 0, w - 1, h - 1, true);
     g->linestyle = SOLID_LINE;
     g->upattern = 0xFFFF;
     g->thickness = NORM_WIDTH;

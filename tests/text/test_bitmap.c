@@ -199,11 +199,7 @@ static void test_vertical(struct bgi *g)
 static void test_clipping(struct bgi *g)
 {
     const char *six = "\xDB\xDB\xDB\xDB\xDB\xDB";
-    g->vp_left = 10;
-    g->vp_top = 10;
-    g->vp_right = 50;
-    g->vp_bottom = 30;
-    g->vp_clip = 1;
+    bgi_viewport_set(g, 10, 10, 50, 30, true);
     /* cells at 10, 18, 26, 34, 42 fit; the one at 50..57 does not: not drawn at all */
     bgi_rect b = box_of(g, 0, 0, six);
     CHECK_BOX(b, 10, 10, 49, 17);
@@ -226,7 +222,7 @@ static void test_clipping(struct bgi *g)
     bgi_settextjustify(g, LEFT_TEXT, TOP_TEXT);
     bgi_settextstyle(g, DEFAULT_FONT, HORIZ_DIR, 1);
     /* clipping off: per pixel, to the screen */
-    g->vp_clip = 0;
+    bgi_viewport_set(g, 10, 10, 50, 30, false);
     b = box_of(g, 0, 0, six);
     CHECK_BOX(b, 10, 10, 57, 17);
     b = box_of(g, -14, -13, six);
@@ -234,10 +230,7 @@ static void test_clipping(struct bgi *g)
     CHECK_EQ(tctx_count(g, NULL), 44 * 5);
     b = box_of(g, W - 13, 0, six); /* off the right edge of the screen */
     CHECK_BOX(b, W - 3, 10, W - 1, 17);
-    g->vp_left = g->vp_top = 0;
-    g->vp_right = W - 1;
-    g->vp_bottom = H - 1;
-    g->vp_clip = 1;
+    bgi_viewport_set(g, 0, 0, W - 1, H - 1, true);
     /* the damage is what was drawn */
     tctx_clear(g);
     bgi_outtextxy(g, 30, 40, "Hi");

@@ -160,18 +160,13 @@ static void test_drawing(struct bgi *g)
 
     /* per-pixel clipping: a character straddling the viewport is cut, not dropped */
     bgi_settextstyle(g, SANS_SERIF_FONT, HORIZ_DIR, 4);
-    g->vp_left = 50;
-    g->vp_top = 50;
-    g->vp_right = 60;
-    g->vp_bottom = 300;
+    bgi_viewport_set(g, 50, 50, 60, 300, g->vp_clip);
     tctx_clear(g);
     bgi_outtextxy(g, -5, 0, "MMM");
     long cn = tctx_count(g, &b);
     CHECK(cn > 0);
     CHECK(b.x0 >= 50 && b.x1 <= 60 && b.y0 >= 50 && b.y1 <= 300);
-    g->vp_left = g->vp_top = 0;
-    g->vp_right = W - 1;
-    g->vp_bottom = H - 1;
+    bgi_viewport_set(g, 0, 0, W - 1, H - 1, g->vp_clip);
 
     /* justification with stroked fonts: the same box rule as the bitmap font */
     bgi_settextstyle(g, TRIPLEX_FONT, HORIZ_DIR, 4);

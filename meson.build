@@ -47,7 +47,10 @@ libbarebgi = both_libraries('barebgi', lib_sources,
   link_whole : raster_cell_libs,
   include_directories : [config_inc, public_inc],
   dependencies : lib_deps,
-  link_args : ['-Wl,--version-script=' + (meson.current_source_dir() / 'src/barebgi.sym')],
+  # -Bsymbolic-functions: graphics.h's wrappers call their bgi_ function
+  # directly, not through the PLT (putpixel is called millions of times)
+  link_args : ['-Wl,--version-script=' + (meson.current_source_dir() / 'src/barebgi.sym'),
+               '-Wl,-Bsymbolic-functions'],
   link_depends : mapfile,
   version : '0.1.0',
   install : true)

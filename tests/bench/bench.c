@@ -421,12 +421,16 @@ int main(int argc, char **argv)
     r = best_rate(w_clear, count(200));
     report("cleardevice", r, page_checksum(), memset_rate, "memset");
 
-    /* A page with content (lines of every colour and a true-colour bar), not a blank one. */
+    /* A page with content (lines of every colour), not a blank one: byte
+     * cells, as lab programs have; then with a true-colour bar, which
+     * makes it a page of 32-bit cells. */
     w_lines(count(20000) < nl ? count(20000) : nl);
-    setfillstyle(SOLID_FILL, COLOR(200, 100, 50));
-    bar(100, 100, 200, 200);
     present_bench(BGI_PIX_XRGB8888, "present-xrgb");
     present_bench(BGI_PIX_RGB565, "present-565");
+    setfillstyle(SOLID_FILL, COLOR(200, 100, 50));
+    bar(100, 100, 200, 200);
+    present_bench(BGI_PIX_XRGB8888, "present-xrgb-tc");
+    present_bench(BGI_PIX_RGB565, "present-565-tc");
     closegraph();
     free(line_xy);
     free(circ);

@@ -173,6 +173,46 @@ static void test_extreme(void)
     bgi_canvas_free(&c);
 }
 
+/* Vertices around 2^29, where the edge set-up switches between int64 and
+ * 128-bit arithmetic, mixed with near ones: exact against the brute force,
+ * and the damage is exactly the box of the painted pixels. */
+static void test_set_up_ranges(void)
+{
+    enum { W = 48, H = 40 };
+    bgi_canvas c = t_canvas(W, H);
+    int64_t xy[2 * 8];
+    const int64_t lim = (int64_t)1 << 29;
+    for (int it = 0; it < 600; it++) {
+        int n = (int)t_range(3, 8);
+        for (int i = 0; i < 2 * n; i++) {
+            int64_t v = t_range(-10, (i % 2 ? H : W) + 10);
+            if (t_range(0, 2) == 0)
+                v = (t_range(0, 1) ? lim : -lim) + t_range(-3, 3);
+            xy[i] = v;
+        }
+        bgi_rect clip = it % 2 ? t_full(&c) : t_rect((int)t_range(0, 20), (int)t_range(0, 15), (int)t_range(20, W - 1), (int)t_range(15, H - 1));
+        t_clear(&c, 0);
+        c.dirty = bgi_rect_empty();
+        bgi_paint p = { 1, 0, NULL };
+        CHECK(bgi_raster_fill_poly(&c, clip, xy, n, &p) == 0, "rc");
+        int bad = 0;
+        bgi_rect box = bgi_rect_empty();
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++) {
+                int in = x >= clip.x0 && x <= clip.x1 && y >= clip.y0 && y <= clip.y1 && inside_ref(xy, n, x, y);
+                bad += (t_get(&c, x, y) != 0) != in;
+                if (in)
+                    box = bgi_rect_is_empty(box) ? t_rect(x, y, x, y)
+                                                 : t_rect(x < box.x0 ? x : box.x0, box.y0, x > box.x1 ? x : box.x1, y);
+            }
+        CHECK(bad == 0, "iter %d (n %d): %d pixels wrong", it, n, bad);
+        CHECK(bgi_rect_is_empty(box) ? bgi_rect_is_empty(c.dirty)
+                                     : memcmp(&box, &c.dirty, sizeof box) == 0,
+              "iter %d: damage not the painted box", it);
+    }
+    bgi_canvas_free(&c);
+}
+
 int main(void)
 {
     test_fixed();
@@ -180,5 +220,6 @@ int main(void)
     test_random();
     test_big();
     test_extreme();
+    test_set_up_ranges();
     return t_finish("raster_poly");
 }

@@ -306,6 +306,6 @@ int bgi_raster_fill_poly(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n,
         free(edges);
     free(tog);
     if (bb.x0 <= bb.x1)
-        bgi_canvas_damage(c, bb.x0, bb.y0, bb.x1, bb.y1);
+        bgi__damage(c, (bgi_rect){ bb.x0, bb.y0, bb.x1, bb.y1 });
     return 0;
 }

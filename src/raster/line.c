@@ -55,40 +55,68 @@ typedef struct run {
     unsigned dk;              /* +1 or -1 (mod 16) */
 } run;
 
-BGI_INLINE void run_loop(bgi_pix *px, run s, bgi_cell color, uint16_t style, bool solid, int op, pixbuf *pb)
+/* One pixel of a run, then one step along it. */
+BGI_INLINE void run_pixel(bgi_pix *px, const run *s, ptrdiff_t *off, int64_t *r, unsigned *k, bgi_cell color,
+                          uint16_t style, bool solid, int op, pixbuf *pb)
 {
-    ptrdiff_t off = s.off;
-    int64_t r = s.r;
-    unsigned k = s.k;
-    const int64_t stepd = s.einc - s.elim; /* r + einc >= elim  <=>  r + stepd >= 0 */
-    const ptrdiff_t pdiag = s.pmaj + s.pmin;
-    for (int64_t i = 0; i < s.n; i++) {
-        if (solid || ((style >> (15u - k)) & 1u)) {
-            if (op == OP_COLLECT)
-                pixbuf_push(pb, off);
-            else
-                bgi__put(px + off, color, op);
-        }
-        k = (k + s.dk) & 15u;
-        /* Branch-free minor step (random lines would mispredict a branch),
-         * shaped for conditional moves: the loop-carried chain is one add and
-         * one cmov, not a compare-mask-subtract sequence. */
-        int64_t t = r + stepd;
-        bool step = t >= 0;
-        r = step ? t : r + s.einc;
-        off += step ? pdiag : s.pmaj;
+    if (solid || ((style >> (15u - *k)) & 1u)) {
+        if (op == OP_COLLECT)
+            pixbuf_push(pb, *off);
+        else
+            bgi__put(px + *off, color, op);
     }
+    *k = (*k + s->dk) & 15u;
+    /* Branch-free minor step: random lines would mispredict a branch, and
+     * GCC compiles a ?: here into one. On x86-64 the step is an add that
+     * sets the flags and two cmovs (a two-instruction loop-carried chain);
+     * elsewhere a mask, all ones while the remainder stays below the
+     * modulus (no minor step); -DBGI_PORTABLE builds that one here too. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(BGI_PORTABLE)
+    int64_t t = *r, ra;
+    ptrdiff_t o = *off + s->pmaj, od = *off + s->pmaj + s->pmin;
+    __asm__("lea (%[t],%[einc]), %[ra]\n\t"
+            "add %[stepd], %[t]\n\t"
+            "cmovns %[t], %[ra]\n\t"
+            "cmovns %[od], %[o]"
+            : [t] "+&r"(t), [ra] "=&r"(ra), [o] "+r"(o)
+            : [einc] "r"(s->einc), [stepd] "r"(s->einc - s->elim), [od] "r"(od)
+            : "cc");
+    *r = ra;
+    *off = o;
+#else
+    int64_t t = *r + (s->einc - s->elim);
+    int64_t m = t < 0 ? -1 : 0;
+    *r = t + (s->elim & m);
+    *off += s->pmaj + (s->pmin & ~m);
+#endif
 }
 
-static void run_dispatch(bgi_pix *px, run s, bgi_cell color, uint16_t style, int op, pixbuf *pb)
+/* Runs a and b (b.n == a.n or a.n - 1) interleaved: each has its own
+ * remainder chain, so the CPU steps both at once instead of waiting for
+ * one add and cmov per pixel. The pixels are distinct, so the order does
+ * not matter, even for XOR. */
+BGI_INLINE void run_loop(bgi_pix *px, run a, run b, bgi_cell color, uint16_t style, bool solid, int op, pixbuf *pb)
+{
+    ptrdiff_t oa = a.off, ob = b.off;
+    int64_t ra = a.r, rb = b.r;
+    unsigned ka = a.k, kb = b.k;
+    for (int64_t i = 0; i < b.n; i++) {
+        run_pixel(px, &a, &oa, &ra, &ka, color, style, solid, op, pb);
+        run_pixel(px, &b, &ob, &rb, &kb, color, style, solid, op, pb);
+    }
+    for (int64_t i = b.n; i < a.n; i++)
+        run_pixel(px, &a, &oa, &ra, &ka, color, style, solid, op, pb);
+}
+
+static void run_dispatch(bgi_pix *px, run a, run b, bgi_cell color, uint16_t style, int op, pixbuf *pb)
 {
     bool solid = style == 0xFFFFu;
 #define CASE(OP)                                                          \
     case OP:                                                              \
         if (solid)                                                        \
-            run_loop(px, s, color, style, true, OP, pb);                  \
+            run_loop(px, a, b, color, style, true, OP, pb);               \
         else                                                              \
-            run_loop(px, s, color, style, false, OP, pb);                 \
+            run_loop(px, a, b, color, style, false, OP, pb);              \
         break;
     switch (op) {
     CASE(BGI_OP_XOR)
@@ -100,6 +128,21 @@ static void run_dispatch(bgi_pix *px, run s, bgi_cell color, uint16_t style, int
     CASE(BGI_OP_COPY)
     }
 #undef CASE
+}
+
+/* m(t) and the remainder at t (0 <= t <= du, du > 0): floor and rest of
+ * (2 t |dv| + bias) / (2 du), in 64 bits when the numbers allow. */
+static void minor_at(int64_t t, int64_t adv, int64_t bias, int64_t d2, int64_t *m, int64_t *r)
+{
+    if (t < ((int64_t)1 << 30) && adv < ((int64_t)1 << 30)) {
+        int64_t num = 2 * t * adv + bias;
+        *m = num / d2;
+        *r = num % d2;
+    } else {
+        bgi_i128 num = (bgi_i128)2 * t * adv + bias;
+        *m = (int64_t)(num / d2);
+        *r = (int64_t)(num % d2);
+    }
 }
 
 /* One thin line; returns the bounding box of its visible pixels. */
@@ -158,11 +201,8 @@ static bgi_rect thin_line(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, 
     /* Exact state at tlo (a point, du == 0, has m == 0). */
     int64_t m0 = 0, r0 = bias, m1 = adv;
     if (du > 0) {
-        if (tlo > 0) {
-            bgi_i128 num = (bgi_i128)2 * tlo * adv + bias;
-            m0 = (int64_t)(num / d2);
-            r0 = (int64_t)(num % d2);
-        }
+        if (tlo > 0)
+            minor_at(tlo, adv, bias, d2, &m0, &r0);
         if (thi < du)
             m1 = (int64_t)(((bgi_i128)2 * thi * adv + bias) / d2);
     } else {
@@ -196,7 +236,21 @@ static bgi_rect thin_line(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, 
         s.k = (unsigned)(tlo & 15);
         s.dk = 1u;
     }
-    run_dispatch(bgi__row(c, 0), s, color, style, op, pb);
+    /* Long runs are split in two halves stepped together (run_loop); the
+     * second starts from its own exact state. */
+    run s2 = s;
+    s2.n = 0;
+    if (s.n >= 32) {
+        int64_t n1 = (s.n + 1) / 2, tb = tlo + n1, mb, rb;
+        minor_at(tb, adv, bias, d2, &mb, &rb);
+        int ubi = (int)(u0 + tb), vbi = (int)(v0 + sv * mb);
+        s2.off = xmaj ? (ptrdiff_t)vbi * stride + ubi : (ptrdiff_t)ubi * stride + vbi;
+        s2.r = rb;
+        s2.n = s.n - n1;
+        s2.k = rev ? (unsigned)((du - tb) & 15) : (unsigned)(tb & 15);
+        s.n = n1;
+    }
+    run_dispatch(bgi__row(c, 0), s, s2, color, style, op, pb);
 
     bgi_rect bb;
     if (xmaj) {

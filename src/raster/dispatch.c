@@ -18,6 +18,9 @@
 #include "raster_fns.h"
 #undef BGI_RFN
 
+/* Calls the variant of fn for the page's cell width. */
+#define BY_WIDTH(fn, ...) (c->wide ? fn##_c32(__VA_ARGS__) : fn##_c8(__VA_ARGS__))
+
 /* The value a write op can leave in a cell that held an index. */
 static bgi_cell op_result(bgi_cell v, int op)
 {
@@ -40,12 +43,8 @@ static bool paint_fits(bgi_canvas *c, const bgi_paint *p)
 
 void bgi_raster_pixel(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell color, int op)
 {
-    if (!bgi_canvas_fit(c, op_result(color, op)))
-        return;
-    if (c->wide)
-        bgi_raster_pixel_c32(c, clip, x, y, color, op);
-    else
-        bgi_raster_pixel_c8(c, clip, x, y, color, op);
+    if (bgi_canvas_fit(c, op_result(color, op)))
+        BY_WIDTH(bgi_raster_pixel, c, clip, x, y, color, op);
 }
 
 void bgi_raster_hspan(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t x1, int64_t y, const bgi_paint *p)
@@ -85,78 +84,54 @@ void bgi_raster_bar(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_
             return;
         }
     }
-    if (!paint_fits(c, p))
-        return;
-    if (c->wide)
-        bgi_raster_bar_c32(c, clip, x0, y0, x1, y1, p);
-    else
-        bgi_raster_bar_c8(c, clip, x0, y0, x1, y1, p);
+    if (paint_fits(c, p))
+        BY_WIDTH(bgi_raster_bar, c, clip, x0, y0, x1, y1, p);
 }
 
 void bgi_raster_line(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_t x1, int64_t y1,
                      const bgi_pen *pen)
 {
-    if (!pen_fits(c, pen))
-        return;
-    if (c->wide)
-        bgi_raster_line_c32(c, clip, x0, y0, x1, y1, pen);
-    else
-        bgi_raster_line_c8(c, clip, x0, y0, x1, y1, pen);
+    if (pen_fits(c, pen))
+        BY_WIDTH(bgi_raster_line, c, clip, x0, y0, x1, y1, pen);
 }
 
 void bgi_raster_polyline(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n, const bgi_pen *pen)
 {
-    if (!pen_fits(c, pen))
-        return;
-    if (c->wide)
-        bgi_raster_polyline_c32(c, clip, xy, n, pen);
-    else
-        bgi_raster_polyline_c8(c, clip, xy, n, pen);
+    if (pen_fits(c, pen))
+        BY_WIDTH(bgi_raster_polyline, c, clip, xy, n, pen);
 }
 
 void bgi_raster_ellipse_arc(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
                             int start_deg, int end_deg, const bgi_pen *pen)
 {
-    if (!pen_fits(c, pen))
-        return;
-    if (c->wide)
-        bgi_raster_ellipse_arc_c32(c, clip, cx, cy, rx, ry, start_deg, end_deg, pen);
-    else
-        bgi_raster_ellipse_arc_c8(c, clip, cx, cy, rx, ry, start_deg, end_deg, pen);
+    if (pen_fits(c, pen))
+        BY_WIDTH(bgi_raster_ellipse_arc, c, clip, cx, cy, rx, ry, start_deg, end_deg, pen);
 }
 
 void bgi_raster_fill_ellipse(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
                              const bgi_paint *p)
 {
-    if (!paint_fits(c, p))
-        return;
-    if (c->wide)
-        bgi_raster_fill_ellipse_c32(c, clip, cx, cy, rx, ry, p);
-    else
-        bgi_raster_fill_ellipse_c8(c, clip, cx, cy, rx, ry, p);
+    if (paint_fits(c, p))
+        BY_WIDTH(bgi_raster_fill_ellipse, c, clip, cx, cy, rx, ry, p);
 }
 
 void bgi_raster_fill_sector(bgi_canvas *c, bgi_rect clip, int64_t cx, int64_t cy, int64_t rx, int64_t ry,
                             int start_deg, int end_deg, const bgi_paint *p)
 {
-    if (!paint_fits(c, p))
-        return;
-    if (c->wide)
-        bgi_raster_fill_sector_c32(c, clip, cx, cy, rx, ry, start_deg, end_deg, p);
-    else
-        bgi_raster_fill_sector_c8(c, clip, cx, cy, rx, ry, start_deg, end_deg, p);
+    if (paint_fits(c, p))
+        BY_WIDTH(bgi_raster_fill_sector, c, clip, cx, cy, rx, ry, start_deg, end_deg, p);
 }
 
 int bgi_raster_fill_poly(bgi_canvas *c, bgi_rect clip, const int64_t *xy, int n, const bgi_paint *p)
 {
     if (!paint_fits(c, p))
         return -ENOMEM;
-    return c->wide ? bgi_raster_fill_poly_c32(c, clip, xy, n, p) : bgi_raster_fill_poly_c8(c, clip, xy, n, p);
+    return BY_WIDTH(bgi_raster_fill_poly, c, clip, xy, n, p);
 }
 
 int bgi_raster_flood(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell border, const bgi_paint *p)
 {
     if (!paint_fits(c, p))
         return -ENOMEM;
-    return c->wide ? bgi_raster_flood_c32(c, clip, x, y, border, p) : bgi_raster_flood_c8(c, clip, x, y, border, p);
+    return BY_WIDTH(bgi_raster_flood, c, clip, x, y, border, p);
 }

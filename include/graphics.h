@@ -167,7 +167,9 @@ struct arccoordstype {
 void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver);
 /* closegraph - leave graphics mode, restore the console, free all pages. */
 void closegraph(void);
-/* graphresult - the code of the last failed call (grOk if none), then resets it to grOk. */
+/* graphresult - the code of the last failed call (grOk if none), then resets it to grOk.
+ * grNoLoadMem also when a drawing in a COLOR() found no memory for the page's
+ * 32-bit cells (it drew nothing). */
 int graphresult(void);
 /* grapherrormsg - Borland's message for an error code (static string, never NULL). */
 char *grapherrormsg(int errorcode);

@@ -7,6 +7,14 @@ BGI_EXPORT int bgi_graphresult(struct bgi *g)
 {
     int r = g->result;
     g->result = grOk;
+    /* A page that could not get 32-bit cells for a COLOR() drew nothing;
+     * the rasterisers cannot record it themselves, the page remembers. */
+    for (int i = 0; i < BGI_MAX_PAGES; i++)
+        if (g->pages[i].widen_failed) {
+            g->pages[i].widen_failed = false;
+            if (r == grOk)
+                r = grNoLoadMem;
+        }
     return r;
 }
 

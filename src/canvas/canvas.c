@@ -8,7 +8,7 @@ int bgi_canvas_init(bgi_canvas *c, int w, int h)
 {
     c->px8 = NULL;
     c->px32 = NULL;
-    c->wide = false;
+    c->wide = c->widen_failed = false;
     c->w = c->h = c->stride = 0;
     c->dirty = bgi_rect_empty();
     if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
@@ -39,8 +39,10 @@ int bgi_canvas_widen(bgi_canvas *c)
     size_t n = (size_t)c->stride * (size_t)c->h;
     if (!c->px32) {
         c->px32 = malloc(n * sizeof *c->px32);
-        if (!c->px32)
+        if (!c->px32) {
+            c->widen_failed = true;
             return -ENOMEM;
+        }
     }
     for (size_t i = 0; i < n; i++)
         c->px32[i] = c->px8[i];

@@ -34,6 +34,7 @@ typedef struct bgi_canvas {
     uint8_t *px8;   /* byte cells: row y starts at px8 + y * stride */
     uint32_t *px32; /* 32-bit cells, same layout; NULL until first needed */
     bool wide;      /* the page is in px32 (else in px8) */
+    bool widen_failed; /* a widening ran out of memory (graphresult reports it) */
     int w, h;
     int stride;     /* in cells */
     bgi_rect dirty; /* damage since the last present; empty when clean */

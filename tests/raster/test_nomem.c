@@ -48,6 +48,18 @@ int main(void)
     rc = bgi_raster_fill_poly(&c, t_full(&c), xy, (int)npts, &p);
     CHECK(rc == -ENOMEM, "fill_poly rc %d", rc);
     CHECK(bgi_rect_is_empty(c.dirty), "damage without drawing");
+#ifndef T_WIDE
+    /* a true colour on the big byte page needs 1 GiB of 32-bit cells: no
+     * widening, nothing drawn, the page as it was */
+    bgi_paint tc = { 0x04123456u, 0, NULL };
+    rc = bgi_raster_fill_poly(&c, t_full(&c), xy, 3, &tc);
+    CHECK(rc == -ENOMEM, "fill_poly in true colour without memory to widen: rc %d", rc);
+    bgi_pen tpen = { 0x04123456u, 0xFFFF, 1, BGI_OP_COPY };
+    bgi_raster_line(&c, t_full(&c), 0, 0, 100, 100, &tpen);
+    CHECK(!c.wide && t_get(&c, 50, 50) == 0 && bgi_rect_is_empty(c.dirty), "line in true colour drew");
+    CHECK(!bgi_canvas_store(&c, 7, 7, 0x04123456u) && t_get(&c, 7, 7) == 0, "store widened without memory");
+    CHECK(c.widen_failed, "the failed widening is not recorded for graphresult");
+#endif
     /* small work still succeeds under the same limit */
     bgi_canvas s;
     CHECK(bgi_canvas_init(&s, 64, 64) == 0, "small canvas");

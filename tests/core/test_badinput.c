@@ -3,16 +3,27 @@
 #include <limits.h>
 #include <stdlib.h>
 
+#include "bgi/ctx.h"
 #include "check.h"
 #include "graphics.h"
 
 static const int vals[] = { INT_MIN, INT_MIN + 1, -100000, -1, 0, 1, 320, 639, 640, 100000, INT_MAX - 1, INT_MAX };
 #define NV (int)(sizeof vals / sizeof vals[0])
 
-int main(void)
+/* In the second run, the pages are 32-bit cells again (a bar over the whole
+ * screen in an index makes a page bytes again, rightly). */
+static void rewiden(int wide)
+{
+    for (int i = 0; wide && i < 4; i++)
+        CHECK_EQ(bgi_canvas_widen(&bgi_current()->pages[i]), 0);
+}
+
+/* All of it on byte pages, then again on pages of 32-bit cells (as after a COLOR()). */
+static void run(int wide)
 {
     int gd = DETECT, gm;
     initgraph(&gd, &gm, "");
+    rewiden(wide);
     for (int thick = 1; thick <= 3; thick += 2) {
         setlinestyle(DOTTED_LINE, 0, thick);
         for (int mode = 0; mode < 2; mode++) {
@@ -36,6 +47,7 @@ int main(void)
     const int radii[] = { INT_MIN, -5, 0, 1, 7, 1000000, INT_MAX };
     for (int a = 0; a < NV; a += 2)
         for (unsigned r = 0; r < sizeof radii / sizeof radii[0]; r++) {
+            rewiden(wide);
             circle(vals[a], 240, radii[r]);
             arc(320, vals[a], INT_MIN, INT_MAX, radii[r]);
             ellipse(vals[a], vals[a], -720, 1000, radii[r], radii[(r + 2) % 7]);
@@ -45,6 +57,7 @@ int main(void)
             bar(vals[a], vals[(a + 1) % NV], radii[r], vals[(a + 4) % NV]);
             bar3d(vals[a], vals[(a + 1) % NV], radii[r], 300, radii[(r + 2) % 7], 1);
         }
+    rewiden(wide);
     /* Polygons: NULL, empty, negative counts, huge coordinates. */
     drawpoly(3, NULL);
     CHECK_EQ(graphresult(), grError);
@@ -60,6 +73,7 @@ int main(void)
     int one[] = { 10, 10 };
     fillpoly(1, one);
     drawpoly(1, one);
+    rewiden(wide);
     /* Floods from anywhere, including off-screen seeds. */
     setfillstyle(HATCH_FILL, RED);
     for (int a = 0; a < NV; a++)
@@ -95,6 +109,13 @@ int main(void)
         for (int x = 0; x < 640; x++)
             bad += getpixel(x, y) > 15;
     CHECK_EQ(bad, 0);
+    CHECK_EQ(bgi_current()->pages[0].wide, wide); /* the second run was on 32-bit cells to the end */
     closegraph();
+}
+
+int main(void)
+{
+    run(0);
+    run(1);
     CHECK_DONE();
 }

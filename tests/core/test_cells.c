@@ -137,6 +137,105 @@ static void s_putpixels(void)
         putpixel(i * 3, 470, i % 3 ? COLOR(i, 255 - i, 7) : i % 16);
 }
 
+/* 1500 calls of every kind with pseudo-random arguments (own LCG), mostly
+ * on or near the screen, each made on page 0 (byte cells) and then on page
+ * 1 (kept at 32-bit cells: a whole-screen bar in an index makes a page
+ * bytes again, rightly, so it is widened once more), and the two pages
+ * compared cell by cell after every call: a difference is caught where it
+ * happens, before later calls paint over it. */
+static uint32_t lcg = 12345;
+static int rnd(int lo, int hi)
+{
+    lcg = lcg * 1664525u + 1013904223u;
+    return lo + (int)((lcg >> 8) % (uint32_t)(hi - lo + 1));
+}
+
+typedef struct call {
+    int kind, x, y, x2, y2, r, a[6], pts[12], color, xor, style, pattern, thick, fill, fillcolor, user;
+} call;
+
+static void apply(const call *c)
+{
+    static const char pat[8] = { 0x11, 0x22, 0x44, (char)0x88, 0x7F, 0x3E, 0x1C, 0x08 };
+    setcolor(c->color);
+    setwritemode(c->xor ? XOR_PUT : COPY_PUT);
+    setlinestyle(c->style, (unsigned)c->pattern, c->thick ? THICK_WIDTH : NORM_WIDTH);
+    if (c->user)
+        setfillpattern(pat, c->fillcolor);
+    else
+        setfillstyle(c->fill, c->fillcolor);
+    switch (c->kind) {
+    case 0: line(c->x, c->y, c->x2, c->y2); break;
+    case 1: rectangle(c->x, c->y, c->x2, c->y2); break;
+    case 2: circle(c->x, c->y, c->r); break;
+    case 3: arc(c->x, c->y, c->a[0], c->a[1], c->r); break;
+    case 4: ellipse(c->x, c->y, c->a[0], c->a[1], c->r, c->a[2]); break;
+    case 5: bar(c->x, c->y, c->x2, c->y2); break;
+    case 6: bar3d(c->x, c->y, c->x2, c->y2, c->a[2] % 20, c->a[3] & 1); break;
+    case 7: fillellipse(c->x, c->y, c->r, c->a[2]); break;
+    case 8: pieslice(c->x, c->y, c->a[0], c->a[1], c->r); break;
+    case 9: sector(c->x, c->y, c->a[0], c->a[1], c->r, c->a[2]); break;
+    case 10: fillpoly(3 + c->a[3] % 4, c->pts); break;
+    case 11: drawpoly(2 + c->a[3] % 5, c->pts); break;
+    case 12: floodfill(c->a[4], c->a[5], c->color ^ 5); break;
+    case 13: putpixel(c->x, c->y, c->color ^ 3); break;
+    case 14:
+        settextstyle(c->a[3] % 3 ? DEFAULT_FONT : SMALL_FONT, c->a[3] & 1, 1 + c->a[2] % 4);
+        outtextxy(c->x, c->y, "Lab 7 \xDB\xB0");
+        break;
+    case 15: clearviewport(); break;
+    default: {
+        int w = 1 + c->a[2] % 80, h = 1 + c->a[3] % 60;
+        void *img = malloc(imagesize(0, 0, w - 1, h - 1));
+        getimage(c->x, c->y, c->x + w - 1, c->y + h - 1, img);
+        putimage(c->x2, c->y2, img, c->a[3] % 5);
+        free(img);
+    }
+    }
+}
+
+static void random_calls_on_both_widths(void)
+{
+    int gd = VGA, gm = VGAHI;
+    initgraph(&gd, &gm, "");
+    long differ = 0;
+    int first = -1;
+    for (int i = 0; i < 1500; i++) {
+        call c;
+        c.kind = rnd(0, 16);
+        c.x = rnd(-60, 700), c.y = rnd(-60, 540), c.x2 = rnd(-60, 700), c.y2 = rnd(-60, 540);
+        c.r = rnd(0, 150);
+        c.a[0] = rnd(-400, 400), c.a[1] = rnd(-400, 720), c.a[2] = rnd(0, 100), c.a[3] = rnd(0, 1000);
+        c.a[4] = rnd(0, 639), c.a[5] = rnd(0, 479);
+        for (int k = 0; k < 12; k++)
+            c.pts[k] = k % 2 ? rnd(-20, 500) : rnd(-20, 660);
+        c.color = rnd(0, 15), c.xor = rnd(0, 3) == 0, c.style = rnd(0, 4), c.pattern = rnd(0, 0xFFFF);
+        c.thick = rnd(0, 1), c.user = rnd(0, 10) == 0, c.fill = rnd(0, 11), c.fillcolor = rnd(0, 15);
+        if (rnd(0, 20) == 0)
+            setviewport(rnd(0, 300), rnd(0, 200), rnd(301, 639), rnd(201, 479), rnd(0, 1));
+        for (int pg = 0; pg < 2; pg++) {
+            setactivepage(pg);
+            apply(&c);
+        }
+        if (!page(1)->wide)
+            CHECK_EQ(bgi_canvas_widen(page(1)), 0);
+        CHECK(!page(0)->wide);
+        const uint8_t *b = page(0)->px8;
+        const uint32_t *w = page(1)->px32;
+        long n = 0;
+        for (size_t k = 0; k < 640 * 480; k++)
+            n += b[k] != w[k];
+        if (n && first < 0)
+            first = i;
+        differ += n;
+    }
+    if (differ)
+        fprintf(stderr, "random calls: %ld cells differ between byte and wide pages, first after call %d\n",
+                differ, first);
+    CHECK_EQ(differ, 0);
+    closegraph();
+}
+
 static const struct {
     const char *name;
     void (*draw)(void);
@@ -267,5 +366,6 @@ int main(void)
 {
     widening_and_narrowing();
     same_on_both_widths();
+    random_calls_on_both_widths();
     CHECK_DONE();
 }

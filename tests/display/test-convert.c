@@ -1,8 +1,10 @@
 /*
  * test-convert.c - the shared present path, byte for byte: every pixel
  * format, scales 1..4, odd pitches, centring and letterbox borders, dirty
- * sub-rectangles (nothing outside them written), true-colour cells, and
- * cropping when the device is smaller than the page.
+ * sub-rectangles (nothing outside them written), true-colour cells, byte
+ * cells of 16- and 256-colour pages (both byte paths, runs of every length
+ * from odd starts, repaint after a palette change), and cropping when the
+ * device is smaller than the page.
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -97,6 +99,32 @@ static void fill_page(bgi_canvas *c, uint32_t seed)
         }
 }
 
+/* Byte pages (never widened), as 16- and 256-colour programs leave them. */
+enum page_kind { PAGE_WIDE, PAGE_16, PAGE_MIXED };
+
+static uint32_t hash(uint32_t v) { return (v * 2654435761u) >> 13; }
+
+/*
+ * PAGE_16: every cell < 16 (a 16-colour mode). PAGE_MIXED: rows of cells
+ * < 16, rows with a single cell >= 16 at a position that moves from row to
+ * row (so it falls in every place of an 8-cell word), and rows of any
+ * index, so that one row takes both byte paths.
+ */
+static void fill_byte_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
+{
+    for (int y = 0; y < c->h; y++)
+        for (int x = 0; x < c->w; x++) {
+            uint32_t v = hash((uint32_t)(x * 7 + y * 131) + seed);
+            if (kind == PAGE_16 || y % 3 == 0)
+                v &= 15;
+            else if (y % 3 == 1)
+                v = x == (y * 5 + (int)seed) % c->w ? 16 + v % 240 : v & 15;
+            else
+                v &= 255;
+            bgi_canvas_set(c, x, y, v);
+        }
+}
+
 static uint32_t cell_rgb(bgi_cell c, const uint32_t *lut)
 {
     return (c & BAREBGI_RGB_FLAG) ? (c & 0xffffff) : lut[c & 0xff];
@@ -107,8 +135,15 @@ static uint32_t cell_rgb(bgi_cell c, const uint32_t *lut)
  * bytes) pre-filled with SENTINEL, optionally drawing the borders first, and
  * checks every byte against the reference.
  */
-static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int scale,
-                     bgi_rect r, bool borders, const uint32_t *lut)
+/*
+ * As run_case, on a page of the given kind; when before is not NULL, r is
+ * first converted with the palette before (and a 1-cell rectangle with lut),
+ * so that what is checked is a repaint by the same converter after a
+ * palette change.
+ */
+static void run_page_case(enum page_kind kind, bgi_pixfmt f, int lw, int lh, int dw, int dh,
+                          int pad, int scale, bgi_rect r, bool borders, const uint32_t *lut,
+                          const uint32_t *before)
 {
     int bpp = bgi_pixfmt_bytes(f);
     size_t pitch = (size_t)dw * (size_t)bpp + (size_t)pad;
@@ -116,7 +151,12 @@ static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int 
     memset(fb, SENTINEL, pitch * (size_t)dh);
     bgi_canvas page;
     bgi_canvas_init(&page, lw, lh);
-    fill_page(&page, (uint32_t)(lw + dw + scale));
+    uint32_t seed = (uint32_t)(lw + dw + scale);
+    if (kind == PAGE_WIDE)
+        fill_page(&page, seed);
+    else
+        fill_byte_page(&page, kind, seed);
+    CHECK(page.wide == (kind == PAGE_WIDE), "page kind %d", (int)kind);
 
     bgi_surface s = { fb, pitch, dw, dh, f };
     bgi_converter cv;
@@ -127,6 +167,10 @@ static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int 
     int sc = cv.scale;
     if (borders)
         bgi_convert_borders(&cv);
+    if (before) {
+        bgi_convert(&cv, &page, before, r);
+        bgi_convert(&cv, &page, lut, (bgi_rect){ r.x0, r.y0, r.x0, r.y0 });
+    }
     bgi_convert(&cv, &page, lut, r);
 
     bgi_rect pr = { 0, 0, lw - 1, lh - 1 };
@@ -153,10 +197,10 @@ static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int 
             if (got != want) {
                 bad++;
                 CHECK(got == want,
-                      "%s %dx%d->%dx%d pad %d scale %d rect %d,%d-%d,%d borders %d: byte %zu of "
-                      "row %d is %02x, want %02x",
-                      bgi_pixfmt_name(f), lw, lh, dw, dh, pad, sc, r.x0, r.y0, r.x1, r.y1,
-                      borders, xb, y, got, want);
+                      "%s page %d%s %dx%d->%dx%d pad %d scale %d rect %d,%d-%d,%d borders %d: "
+                      "byte %zu of row %d is %02x, want %02x",
+                      bgi_pixfmt_name(f), (int)kind, before ? " repaint" : "", lw, lh, dw, dh,
+                      pad, sc, r.x0, r.y0, r.x1, r.y1, borders, xb, y, got, want);
             }
         }
     }
@@ -164,6 +208,46 @@ static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int 
 out:
     bgi_canvas_free(&page);
     free(fb);
+}
+
+static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int scale,
+                     bgi_rect r, bool borders, const uint32_t *lut)
+{
+    run_page_case(PAGE_WIDE, f, lw, lh, dw, dh, pad, scale, r, borders, lut, NULL);
+}
+
+/*
+ * Byte pages: runs of every length 1..lw from several odd and even starts
+ * (the 16-colour path goes 8 cells at a time, so these are words split at
+ * every place plus tails of every length), scales 1..5 (5 has no pair
+ * table), and a repaint after the 16 colours changed.
+ */
+static void test_byte_pages(const uint32_t *lut, const uint32_t *lut2)
+{
+    static const int starts[] = { 0, 1, 3, 7, 8, 9, 14 };
+    for (size_t i = 0; i < sizeof all_formats / sizeof all_formats[0]; i++) {
+        bgi_pixfmt f = all_formats[i];
+        for (int scale = 1; scale <= 5; scale++) {
+            int lw = 41, lh = 6;
+            int dw = lw * scale + 3, dh = lh * scale + 1;
+            bgi_rect all = { 0, 0, lw - 1, lh - 1 };
+            for (int kind = PAGE_16; kind <= PAGE_MIXED; kind++) {
+                run_page_case(kind, f, lw, lh, dw, dh, 0, scale, all, true, lut, NULL);
+                run_page_case(kind, f, lw, lh, dw, dh, 0, scale, all, true, lut, lut2);
+                for (size_t k = 0; k < sizeof starts / sizeof starts[0]; k++)
+                    for (int x1 = starts[k]; x1 < lw; x1++) {
+                        bgi_rect r = { starts[k], 1, x1, 4 };
+                        run_page_case(kind, f, lw, lh, dw, dh, 1, scale, r, false, lut, NULL);
+                    }
+                /* cropped: the device is narrower than the page */
+                run_page_case(kind, f, lw, lh, lw - 11, dh, 2, 1, all, true, lut, NULL);
+            }
+        }
+        run_page_case(PAGE_16, f, 640, 480, 1280, 960, 0, 0, (bgi_rect){ 0, 0, 639, 479 }, true,
+                      lut, lut2);
+        run_page_case(PAGE_MIXED, f, 640, 480, 1280, 960, 0, 0, (bgi_rect){ 3, 1, 628, 477 },
+                      false, lut, NULL);
+    }
 }
 
 static void test_exhaustive(const uint32_t *lut)
@@ -221,13 +305,16 @@ static void test_geometry(void)
 
 int main(void)
 {
-    uint32_t lut[256];
-    for (int i = 0; i < 256; i++)
+    uint32_t lut[256], lut2[256];
+    for (int i = 0; i < 256; i++) {
         lut[i] = ((uint32_t)i * 0x9e3779b1u) & 0xffffff;
+        lut2[i] = i < 16 ? lut[(i + 5) & 15] ^ 0x102030 : lut[i];
+    }
     test_known_bytes();
     test_bitfields();
     test_fit();
     test_geometry();
     test_exhaustive(lut);
+    test_byte_pages(lut, lut2);
     return check_result("test-convert");
 }

@@ -87,6 +87,23 @@ int bgi_fit_scale(int lw, int lh, int dw, int dh)
     return s < 1 ? 1 : s;
 }
 
+/*
+ * The pair table (cv->pairs): entry k holds the device bytes of cell k & 15
+ * followed by those of cell k >> 4, each scale times: E = 2 * scale * bpp
+ * bytes. Entries are stored and copied as pair_stride bytes, E rounded up
+ * to 8-byte words where it is not one already (6, 12, 18 -> 8, 16, 24), so
+ * each copy is one or two plain word or vector moves; the bytes past E land
+ * where the next cell goes and are overwritten by it, or past the run in
+ * the row buffer's slack.
+ */
+enum { PAIR_MAX_SCALE = 4, ROW_SLACK = 16 };
+
+static size_t pair_stride(int bpp, int s)
+{
+    size_t e = 2 * (size_t)s * (size_t)bpp;
+    return e <= 4 ? 4 : (e + 7) & ~(size_t)7;
+}
+
 int bgi_converter_init(bgi_converter *cv, const bgi_surface *dst, int lw, int lh, int scale)
 {
     memset(cv, 0, sizeof *cv);
@@ -104,15 +121,25 @@ int bgi_converter_init(bgi_converter *cv, const bgi_surface *dst, int lw, int lh
     /* Centred; when even scale 1 does not fit, the middle is shown. */
     cv->ox = (dst->w - lw * scale) / 2;
     cv->oy = (dst->h - lh * scale) / 2;
-    /* One row of the widest visible run, +4 bytes so 24-bit stores may write a word. */
-    cv->row = malloc((size_t)dst->w * (size_t)bpp + 4);
-    return cv->row ? 0 : -ENOMEM;
+    /* One row of the widest visible run, + ROW_SLACK bytes for the stores
+     * that write a little past the pixels they mean (see pair_stride). */
+    cv->row = malloc((size_t)dst->w * (size_t)bpp + ROW_SLACK);
+    if (scale <= PAIR_MAX_SCALE)
+        cv->pairs = malloc(256 * pair_stride(bpp, scale));
+    if (!cv->row || (scale <= PAIR_MAX_SCALE && !cv->pairs)) {
+        bgi_converter_free(cv);
+        return -ENOMEM;
+    }
+    return 0;
 }
 
 void bgi_converter_free(bgi_converter *cv)
 {
     free(cv->row);
+    free(cv->pairs);
     cv->row = NULL;
+    cv->pairs = NULL;
+    cv->pairs_ok = false;
 }
 
 /* The logical columns/rows [lo, hi] that are visible on the device. */
@@ -207,7 +234,8 @@ DEFINE_ROW(row_xrgb, uint32_t, uint32_t, CELL32, pack_id)
 DEFINE_ROW(row_xbgr, uint32_t, uint32_t, CELL32, swap_rb)
 DEFINE_ROW(row_rgb565, uint16_t, uint32_t, CELL32, pack_565)
 DEFINE_ROW(row_bgr565, uint16_t, uint32_t, CELL32, pack_bgr565)
-/* byte cells: the device format is all in dlut already */
+/* byte cells above PAIR_MAX_SCALE (up to it, row8_pairs below): the device
+ * format is all in dlut already */
 DEFINE_ROW(row8_32, uint32_t, uint8_t, CELL8, pack_id)
 DEFINE_ROW(row8_16, uint16_t, uint8_t, CELL8, pack_id)
 
@@ -229,6 +257,108 @@ DEFINE_ROW(row8_16, uint16_t, uint8_t, CELL8, pack_id)
 DEFINE_ROW24(row_rgb888, uint32_t, CELL32, pack_id)
 DEFINE_ROW24(row_bgr888, uint32_t, CELL32, swap_rb)
 DEFINE_ROW24(row8_24, uint8_t, CELL8, pack_id)
+
+/*
+ * Byte cells at scales 1..PAIR_MAX_SCALE. Eight cells are loaded as one
+ * word; when none has a bit above the low nibble (all of a 16-colour
+ * page, where cells are masked to getmaxcolor()), w | w >> 4 holds the
+ * pair keys cell0 | cell1 << 4 etc. in its even bytes, and each pair is one
+ * table copy. Other words (256-colour modes) take put_cell, one store per
+ * cell where the scaled pixels fit a word. All in plain C so that ARM gets
+ * the same loop; bpp and s are constants in each instance.
+ */
+#define HIGH_NIBBLES 0xf0f0f0f0f0f0f0f0ull
+
+static inline __attribute__((always_inline)) void put_cell(uint8_t *out, uint32_t v, int bpp,
+                                                             int s)
+{
+    if (bpp == 4) {
+        uint64_t two = v * 0x100000001ull;
+        for (int k = 0; k + 2 <= s; k += 2)
+            memcpy(out + 4 * k, &two, 8);
+        if (s & 1)
+            memcpy(out + 4 * (s - 1), &v, 4);
+    } else if (bpp == 2) {
+        uint64_t four = (v & 0xffff) * 0x0001000100010001ull;
+        int k = 0;
+        for (; k + 4 <= s; k += 4)
+            memcpy(out + 2 * k, &four, 8);
+        if (s - k >= 2) {
+            memcpy(out + 2 * k, &four, 4);
+            k += 2;
+        }
+        if (k < s)
+            memcpy(out + 2 * k, &four, 2);
+    } else { /* 24 bit: a word per pixel, each spilling one byte the next overwrites */
+        for (int k = 0; k < s; k++)
+            memcpy(out + 3 * k, &v, 4);
+    }
+}
+
+static inline __attribute__((always_inline)) void
+row8_pairs(uint8_t *restrict out, const uint8_t *restrict in, int n,
+           const uint32_t *restrict dlut, const uint8_t *restrict pairs, int bpp, int s)
+{
+    const size_t c = (size_t)s * (size_t)bpp, e = 2 * c, stride = pair_stride(bpp, s);
+    int i = 0;
+    for (; i + 8 <= n; i += 8, out += 8 * c) {
+        uint64_t w;
+        memcpy(&w, in + i, 8);
+        if (w & HIGH_NIBBLES) {
+            for (int j = 0; j < 8; j++)
+                put_cell(out + (size_t)j * c, dlut[in[i + j]], bpp, s);
+            continue;
+        }
+        w |= w >> 4;
+        memcpy(out, pairs + (w & 0xff) * stride, stride);
+        memcpy(out + e, pairs + ((w >> 16) & 0xff) * stride, stride);
+        memcpy(out + 2 * e, pairs + ((w >> 32) & 0xff) * stride, stride);
+        memcpy(out + 3 * e, pairs + ((w >> 48) & 0xff) * stride, stride);
+    }
+    for (; i < n; i++, out += c)
+        put_cell(out, dlut[in[i]], bpp, s);
+}
+
+typedef void row8_fn(uint8_t *restrict out, const uint8_t *restrict in, int n,
+                     const uint32_t *restrict dlut, const uint8_t *restrict pairs);
+#define DEFINE_ROW8(BPP, S)                                                                  \
+    static void row8_##BPP##_##S(uint8_t *restrict out, const uint8_t *restrict in, int n,    \
+                                 const uint32_t *restrict dlut,                              \
+                                 const uint8_t *restrict pairs)                              \
+    {                                                                                        \
+        row8_pairs(out, in, n, dlut, pairs, BPP, S);                                         \
+    }
+#define DEFINE_ROW8_SCALES(BPP) DEFINE_ROW8(BPP, 1) DEFINE_ROW8(BPP, 2) DEFINE_ROW8(BPP, 3) \
+    DEFINE_ROW8(BPP, 4)
+DEFINE_ROW8_SCALES(2)
+DEFINE_ROW8_SCALES(3)
+DEFINE_ROW8_SCALES(4)
+_Static_assert(PAIR_MAX_SCALE == 4, "row8_fns has a column per scale");
+static row8_fn *const row8_fns[3][PAIR_MAX_SCALE] = {
+    { row8_2_1, row8_2_2, row8_2_3, row8_2_4 },
+    { row8_3_1, row8_3_2, row8_3_3, row8_3_4 },
+    { row8_4_1, row8_4_2, row8_4_3, row8_4_4 },
+};
+
+/* (Re)builds cv->pairs when the first 16 device colours changed: at most
+ * 256 * 2 * scale pixels, next to a page of cells it is free. */
+static void refresh_pairs(bgi_converter *cv)
+{
+    if (cv->pairs_ok && !memcmp(cv->pairs_from, cv->dlut, sizeof cv->pairs_from))
+        return;
+    memcpy(cv->pairs_from, cv->dlut, sizeof cv->pairs_from);
+    const int bpp = bgi_pixfmt_bytes(cv->dst.fmt), s = cv->scale;
+    const size_t stride = pair_stride(bpp, s);
+    for (int k = 0; k < 256; k++) {
+        uint8_t *p = cv->pairs + (size_t)k * stride;
+        memset(p, 0, stride);
+        for (int j = 0; j < 2 * s; j++) {
+            uint32_t v = cv->dlut[j < s ? k & 15 : k >> 4];
+            memcpy(p + (size_t)j * (size_t)bpp, &v, (size_t)bpp);
+        }
+    }
+    cv->pairs_ok = true;
+}
 
 static void refresh_dlut(bgi_converter *cv, const uint32_t *lut)
 {
@@ -252,8 +382,16 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
     uint8_t *dst = cv->dst.base + (size_t)(cv->oy + r.y0 * s) * cv->dst.pitch +
                    (size_t)(cv->ox + r.x0 * s) * bpp;
 
+    row8_fn *fast = NULL; /* byte pages at scales that have the pair table */
+    if (!page->wide && cv->pairs) {
+        fast = row8_fns[bpp - 2][s - 1];
+        if (n >= 8) /* shorter runs never reach the table */
+            refresh_pairs(cv);
+    }
     for (int y = r.y0; y <= r.y1; y++) {
-        if (!page->wide) {
+        if (fast) {
+            fast(cv->row, bgi_canvas_row8(page, y) + r.x0, n, cv->dlut, cv->pairs);
+        } else if (!page->wide) {
             const uint8_t *in8 = bgi_canvas_row8(page, y) + r.x0;
             switch (bpp) {
             case 4: row8_32((uint32_t *)(void *)cv->row, in8, n, s, cv->dlut); break;
@@ -261,21 +399,17 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
             case 2: row8_16((uint16_t *)(void *)cv->row, in8, n, s, cv->dlut); break;
             default: return;
             }
-            for (int k = 0; k < s; k++) {
-                memcpy(dst, cv->row, bytes);
-                dst += cv->dst.pitch;
+        } else {
+            const bgi_cell *in = bgi_canvas_row32(page, y) + r.x0;
+            switch (f) {
+            case BGI_PIX_XRGB8888: row_xrgb((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;
+            case BGI_PIX_XBGR8888: row_xbgr((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;
+            case BGI_PIX_RGB888: row_rgb888(cv->row, in, n, s, cv->dlut); break;
+            case BGI_PIX_BGR888: row_bgr888(cv->row, in, n, s, cv->dlut); break;
+            case BGI_PIX_RGB565: row_rgb565((uint16_t *)(void *)cv->row, in, n, s, cv->dlut); break;
+            case BGI_PIX_BGR565: row_bgr565((uint16_t *)(void *)cv->row, in, n, s, cv->dlut); break;
+            default: return;
             }
-            continue;
-        }
-        const bgi_cell *in = bgi_canvas_row32(page, y) + r.x0;
-        switch (f) {
-        case BGI_PIX_XRGB8888: row_xrgb((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;
-        case BGI_PIX_XBGR8888: row_xbgr((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;
-        case BGI_PIX_RGB888: row_rgb888(cv->row, in, n, s, cv->dlut); break;
-        case BGI_PIX_BGR888: row_bgr888(cv->row, in, n, s, cv->dlut); break;
-        case BGI_PIX_RGB565: row_rgb565((uint16_t *)(void *)cv->row, in, n, s, cv->dlut); break;
-        case BGI_PIX_BGR565: row_bgr565((uint16_t *)(void *)cv->row, in, n, s, cv->dlut); break;
-        default: return;
         }
         for (int k = 0; k < s; k++) {
             memcpy(dst, cv->row, bytes);

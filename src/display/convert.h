@@ -53,6 +53,13 @@ typedef struct bgi_converter {
     int ox, oy;       /* device position of logical (0,0); negative when cropped */
     uint8_t *row;     /* one converted device row, system memory */
     uint32_t dlut[256]; /* lut in device values, refreshed each present */
+    /* Byte pages of 16-colour modes: two cells < 16 make an 8-bit key into
+     * 256 ready pixel pairs (already scaled), one lookup per two cells.
+     * NULL for scales above 4 (those rows are mostly memcpy anyway). Built
+     * from dlut[0..15] when those differ from pairs_from. */
+    uint8_t *pairs;
+    uint32_t pairs_from[16];
+    bool pairs_ok;
 } bgi_converter;
 
 /* The largest integer scale showing lw x lh on dw x dh (at least 1). */

@@ -263,37 +263,13 @@ DEFINE_ROW24(row8_24, uint8_t, CELL8, pack_id)
  * word; when none has a bit above the low nibble (all of a 16-colour
  * page, where cells are masked to getmaxcolor()), w | w >> 4 holds the
  * pair keys cell0 | cell1 << 4 etc. in its even bytes, and each pair is one
- * table copy. Other words (256-colour modes) take put_cell, one store per
- * cell where the scaled pixels fit a word. All in plain C so that ARM gets
- * the same loop; bpp and s are constants in each instance.
+ * table copy. From the first word that has a larger index (256-colour
+ * modes) the rest of the row goes cell by cell as before: deciding per word
+ * instead costs a mispredicted branch wherever small and large indices are
+ * mixed. All in plain C so that ARM gets the same loop; bpp and s are
+ * constants in each instance.
  */
 #define HIGH_NIBBLES 0xf0f0f0f0f0f0f0f0ull
-
-static inline __attribute__((always_inline)) void put_cell(uint8_t *out, uint32_t v, int bpp,
-                                                             int s)
-{
-    if (bpp == 4) {
-        uint64_t two = v * 0x100000001ull;
-        for (int k = 0; k + 2 <= s; k += 2)
-            memcpy(out + 4 * k, &two, 8);
-        if (s & 1)
-            memcpy(out + 4 * (s - 1), &v, 4);
-    } else if (bpp == 2) {
-        uint64_t four = (v & 0xffff) * 0x0001000100010001ull;
-        int k = 0;
-        for (; k + 4 <= s; k += 4)
-            memcpy(out + 2 * k, &four, 8);
-        if (s - k >= 2) {
-            memcpy(out + 2 * k, &four, 4);
-            k += 2;
-        }
-        if (k < s)
-            memcpy(out + 2 * k, &four, 2);
-    } else { /* 24 bit: a word per pixel, each spilling one byte the next overwrites */
-        for (int k = 0; k < s; k++)
-            memcpy(out + 3 * k, &v, 4);
-    }
-}
 
 static inline __attribute__((always_inline)) void
 row8_pairs(uint8_t *restrict out, const uint8_t *restrict in, int n,
@@ -304,19 +280,25 @@ row8_pairs(uint8_t *restrict out, const uint8_t *restrict in, int n,
     for (; i + 8 <= n; i += 8, out += 8 * c) {
         uint64_t w;
         memcpy(&w, in + i, 8);
-        if (w & HIGH_NIBBLES) {
-            for (int j = 0; j < 8; j++)
-                put_cell(out + (size_t)j * c, dlut[in[i + j]], bpp, s);
-            continue;
-        }
+        if (w & HIGH_NIBBLES)
+            break; /* a 256-colour row: per cell from here, not a guess per word */
         w |= w >> 4;
         memcpy(out, pairs + (w & 0xff) * stride, stride);
         memcpy(out + e, pairs + ((w >> 16) & 0xff) * stride, stride);
         memcpy(out + 2 * e, pairs + ((w >> 32) & 0xff) * stride, stride);
         memcpy(out + 3 * e, pairs + ((w >> 48) & 0xff) * stride, stride);
     }
-    for (; i < n; i++, out += c)
-        put_cell(out, dlut[in[i]], bpp, s);
+    /* The rest, per cell; for 24 bit here, where the constant s unrolls the
+     * pixel loop that row8_24 cannot. */
+    if (bpp == 4) {
+        row8_32((uint32_t *)(void *)out, in + i, n - i, s, dlut);
+    } else if (bpp == 2) {
+        row8_16((uint16_t *)(void *)out, in + i, n - i, s, dlut);
+    } else {
+        for (; i < n; i++, out += c)
+            for (int k = 0; k < s; k++)
+                memcpy(out + 3 * k, &dlut[in[i]], 4); /* spills a byte, see row8_24 */
+    }
 }
 
 typedef void row8_fn(uint8_t *restrict out, const uint8_t *restrict in, int n,

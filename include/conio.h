@@ -16,7 +16,9 @@ extern "C" {
 /* getch - next key without echo: ASCII, 13 Enter, 27 Esc, 8 Backspace, 9 Tab;
  * an extended key gives 0 and then its scan code (up 72, down 80, left 75,
  * right 77, F1 59 ...). The memory backend with no input left waits a bounded
- * virtual time and then gives 27 (Esc); see README "Unattended programs". */
+ * virtual time and then gives 27 (Esc); see README "Unattended programs".
+ * Before initgraph, on a terminal, the same values (the terminal is raw only
+ * during the call, so scanf in between reads lines as usual). */
 int getch(void);
 /* getche - getch with echo. */
 int getche(void);

@@ -7,27 +7,73 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
+#include <errno.h>
+#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include "internal.h"
 #include "present.h"
+#include "../input/restore.h"
+#include "../input/termesc.h"
 
-/* Outside graphics mode a terminal is read directly, one raw byte. */
+/*
+ * Outside graphics mode a terminal is read directly, in raw mode only for
+ * the call (so scanf and fgets between getch calls see a normal terminal),
+ * through the input room's escape parser: arrows, Home..Del and F1..F10
+ * give Borland's 0 then scan code, as in graphics mode; the scan code waits
+ * in tty_q for the next call. A lone Esc is Esc after BGI_ESC_TIMEOUT_MS.
+ */
+static bgi_keyq tty_q;
+static bgi_termesc tty_esc;
+
+static int tty_read_byte(int timeout_ms)
+{
+    struct pollfd p = { 0, POLLIN, 0 };
+    for (;;) {
+        int r = poll(&p, 1, timeout_ms);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0)
+            return -1; /* timed out (or cannot poll) */
+        unsigned char c;
+        ssize_t n = read(0, &c, 1);
+        if (n < 0 && errno == EINTR)
+            continue;
+        return n == 1 ? c : -2; /* -2: end of input */
+    }
+}
+
 static int tty_getch(void)
 {
+    int c = bgi_keyq_get(&tty_q);
+    if (c >= 0)
+        return c;
     struct termios old, raw;
     if (tcgetattr(0, &old) < 0)
         return fgetc(stdin);
     raw = old;
-    raw.c_lflag &= ~(tcflag_t)(ICANON | ECHO);
+    raw.c_iflag &= ~(tcflag_t)(ICRNL | INLCR | IGNCR | IXON); /* Enter is 13, as in DOS */
+    raw.c_lflag &= ~(tcflag_t)(ICANON | ECHO | IEXTEN);
     raw.c_cc[VMIN] = 1;
     raw.c_cc[VTIME] = 0;
+    bgi_restore_tty(0, &old, &raw); /* Ctrl+C or a crash in here still restores it */
     tcsetattr(0, TCSANOW, &raw);
-    unsigned char c;
-    ssize_t n = read(0, &c, 1);
+    while (bgi_keyq_empty(&tty_q)) {
+        int b = tty_read_byte(bgi_termesc_pending(&tty_esc) ? BGI_ESC_TIMEOUT_MS : -1);
+        if (b == -1) {
+            bgi_termesc_flush(&tty_esc, &tty_q);
+        } else if (b == -2) {
+            bgi_termesc_flush(&tty_esc, &tty_q);
+            if (bgi_keyq_empty(&tty_q))
+                bgi_keyq_put(&tty_q, 27); /* the terminal is gone: Esc, as when input ends */
+        } else {
+            bgi_termesc_feed(&tty_esc, (unsigned char)b, &tty_q);
+        }
+    }
     tcsetattr(0, TCSANOW, &old);
-    return n == 1 ? (c == '\n' ? 13 : c) : 27;
+    bgi_restore_tty_done();
+    return bgi_keyq_get(&tty_q);
 }
 
 static bgi_input text_input;
@@ -101,7 +147,7 @@ BGI_EXPORT int bgi_kbhit(struct bgi *g)
     if (g->textlayer_on)
         fflush(stdout);
     bgi_present(g, false);
-    if (pushed_back >= 0)
+    if (pushed_back >= 0 || !bgi_keyq_empty(&tty_q)) /* the scan code of a text-mode getch waits */
         return 1;
     bgi_input *in = input_of(g);
     if (!bgi_keyq_empty(&in->q) || bgi_input_poll(in, 0))

@@ -349,9 +349,25 @@ void registermousehandler(int kind, void (*handler)(int x, int y));
 int getch(void);
 int kbhit(void);
 void delay(unsigned milliseconds);
+int bgi_random(int num);
+void bgi_randomize(void);
 
 #ifdef __cplusplus
 }
+#endif
+
+/*
+ * Turbo C's <stdlib.h> had random(num) (0..num-1) and randomize(); glibc's
+ * random() takes no argument, so a lab program calling random(100) would not
+ * compile. As in dos.h they are macros for bgi_random()/bgi_randomize(),
+ * defined after <stdlib.h> so that its declarations stay glibc's, whichever
+ * header the program includes first. Define BAREBGI_NO_TURBOC_RANDOM before
+ * including graphics.h to keep POSIX's random().
+ */
+#ifndef BAREBGI_NO_TURBOC_RANDOM
+#include <stdlib.h>
+#define random(num) bgi_random(num)
+#define randomize() bgi_randomize()
 #endif
 
 #endif /* BAREBGI_GRAPHICS_H */

@@ -25,6 +25,10 @@ c89 = executable('test-core-headers-c89', 'headers_c89.c',
   include_directories : public_inc, link_with : libbarebgi.get_static_lib(), dependencies : lib_deps,
   override_options : ['c_std=c89', 'warning_level=3', 'werror=true'])
 test('core-headers-c89', c89, env : core_env, suite : 'core')
+turboc_random = executable('test-core-turboc-random', 'turboc_random.c',
+  include_directories : public_inc, link_with : libbarebgi.get_static_lib(), dependencies : lib_deps,
+  override_options : ['c_std=c89', 'warning_level=3', 'werror=true'])
+test('core-turboc-random', turboc_random, env : core_env, suite : 'core')
 if add_languages('cpp', required : false, native : false)
   cxx = executable('test-core-headers-cxx', 'headers_cxx.cpp',
     include_directories : public_inc, link_with : libbarebgi.get_static_lib(), dependencies : lib_deps,

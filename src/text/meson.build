@@ -21,10 +21,22 @@ foreach name : ['Uni2-VGA8.psf.gz', 'FullGreek-VGA8.psf.gz', 'FullCyrSlav-VGA8.p
     text_consolefont_supplements += path
   endif
 endforeach
+# The VGA ROM design itself, by position (fontgen --rom): console-data's
+# cp865-8x8; without it about a dozen characters (Greek and maths) would be
+# the VGA8 fonts' wrong glyphs.
+text_romfont = get_option('romfont')
+text_rom_args = []
+if text_romfont != ''
+  if not text_fs.exists(text_romfont)
+    error('romfont ' + text_romfont + ' not found: install console-data, or set -Dromfont= to build DEFAULT_FONT from the console-setup fonts alone')
+  endif
+  text_rom_args = ['--rom', text_romfont]
+endif
 text_font8x8_c = custom_target('font8x8',
   input : [text_consolefont] + text_consolefont_supplements,
   output : 'font8x8.c',
-  command : [text_fontgen, '@OUTPUT@', '@INPUT@'])
+  depend_files : text_romfont != '' ? [text_romfont] : [],
+  command : [text_fontgen] + text_rom_args + ['@OUTPUT@', '@INPUT@'])
 
 lib_sources += files('../bgi/text_calls.c', 'bitmap.c', 'fonts.c', 'jhf.c', 'stroke.c')
 lib_sources += [text_font8x8_c]

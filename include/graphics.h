@@ -87,7 +87,9 @@ enum EGA_colors {
 #define COLOR(r, g, b) \
     (BAREBGI_RGB_FLAG | (((r) & 0xff) << 16) | (((g) & 0xff) << 8) | ((b) & 0xff))
 #define IS_BGI_COLOR(v) (((v) >= 0) && ((v) < 16))
-#define IS_RGB_COLOR(v) (((v) & BAREBGI_RGB_FLAG) != 0)
+/* True colour: the top byte is exactly the flag (a negative int is an index,
+ * masked to the mode's colours as Borland does: -1 is getmaxcolor()). */
+#define IS_RGB_COLOR(v) ((((unsigned)(v)) >> 24) == (BAREBGI_RGB_FLAG >> 24))
 #define RED_VALUE(v) (((v) >> 16) & 0xff)
 #define GREEN_VALUE(v) (((v) >> 8) & 0xff)
 #define BLUE_VALUE(v) ((v) & 0xff)
@@ -192,6 +194,7 @@ int registerbgidriver(void (*driver)(void));
 int registerbgifont(void (*font)(void));
 int registerfarbgidriver(void *driver);
 int registerfarbgifont(void *font);
+/* setgraphbufsize - returns the previous size (4096 at first); fills need no fixed buffer here. */
 unsigned setgraphbufsize(unsigned bufsize);
 void *_graphgetmem(unsigned size);
 void _graphfreemem(void *ptr, unsigned size);
@@ -322,6 +325,8 @@ int getpalettesize(void);
 /* ==== images ==== */
 /* imagesize - bytes getimage needs for the rectangle; 0xFFFF (Borland) never: any size works. */
 unsigned imagesize(int left, int top, int right, int bottom);
+/* getimage - the rectangle into bitmap; as in Borland's, its first two 16-bit
+ * words are the width - 1 and the height - 1 (the rest is barebgi's own). */
 void getimage(int left, int top, int right, int bottom, void *bitmap);
 /* putimage - op COPY_PUT, XOR_PUT, OR_PUT, AND_PUT, NOT_PUT on colour values; clipped. */
 void putimage(int left, int top, const void *bitmap, int op);

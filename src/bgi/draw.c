@@ -30,7 +30,7 @@ BGI_EXPORT void bgi_putpixel(struct bgi *g, int x, int y, int color)
     if ((uint64_t)(cx - c.x0) > (uint64_t)(c.x1 - c.x0) || (uint64_t)(cy - c.y0) > (uint64_t)(c.y1 - c.y0))
         return;
     bgi_canvas *p = bgi_active(g);
-    if ((color & BAREBGI_RGB_FLAG) || p->wide) {
+    if (bgi_is_rgb(color) || p->wide) {
         put_wide(g, p, (int)cx, (int)cy, color);
         return;
     }

@@ -10,10 +10,12 @@
 
 #define IMAGE_MAGIC 0x42474931u /* "BGI1" */
 
+/* Borland's first two words are the width and height minus one (programs
+ * read them back); ours follow with a magic number and the full size. */
 typedef struct image_header {
+    uint16_t wm1, hm1; /* width - 1, height - 1 (low 16 bits) */
     uint32_t magic;
     int32_t w, h;
-    uint32_t reserved;
 } image_header;
 
 static bool image_dims(int left, int top, int right, int bottom, int64_t *w, int64_t *h)
@@ -49,7 +51,7 @@ BGI_EXPORT void bgi_getimage(struct bgi *g, int left, int top, int right, int bo
         return;
     }
     int64_t x0 = bgi_cx(g, left < right ? left : right), y0 = bgi_cy(g, top < bottom ? top : bottom);
-    image_header hd = { IMAGE_MAGIC, (int32_t)w, (int32_t)h, 0 };
+    image_header hd = { (uint16_t)(w - 1), (uint16_t)(h - 1), IMAGE_MAGIC, (int32_t)w, (int32_t)h };
     memcpy(bitmap, &hd, sizeof hd);
     bgi_cell *dst = (bgi_cell *)((unsigned char *)bitmap + sizeof hd);
     const bgi_canvas *c = bgi_active(g);

@@ -46,9 +46,10 @@ static inline int64_t bgi_cy(const struct bgi *g, int y) { return (int64_t)g->vp
 
 /* A colour argument as stored in a cell: indices masked to the mode's
  * colours (as VGA planes do), COLOR(r,g,b) kept as is. */
+static inline bool bgi_is_rgb(int color) { return IS_RGB_COLOR(color); }
 static inline bgi_cell bgi_color_cell(const struct bgi *g, int color)
 {
-    if (color & BAREBGI_RGB_FLAG)
+    if (bgi_is_rgb(color))
         return (bgi_cell)color & (BAREBGI_RGB_FLAG | 0xffffffu);
     return (bgi_cell)color & (bgi_cell)g->maxcolor;
 }

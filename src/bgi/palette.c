@@ -101,7 +101,7 @@ BGI_EXPORT void bgi_setbkcolor(struct bgi *g, int color)
 {
     if (!bgi_ready(g))
         return;
-    if (color & BAREBGI_RGB_FLAG) {
+    if (bgi_is_rgb(color)) {
         /* True colour background: the nearest we can do is clear to it later;
          * keep palette entry 0 and remember the value. */
         g->bkcolor = color;

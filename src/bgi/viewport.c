@@ -44,7 +44,7 @@ BGI_EXPORT void bgi_getviewsettings(struct bgi *g, struct viewporttype *vp)
 static bgi_paint background(const struct bgi *g)
 {
     bgi_paint p = { 0, 0, NULL };
-    if (g->bkcolor & BAREBGI_RGB_FLAG)
+    if (bgi_is_rgb(g->bkcolor))
         p.color = bgi_color_cell(g, g->bkcolor);
     return p;
 }

@@ -27,7 +27,15 @@ BGI_EXPORT int registerbgidriver(void (*driver)(void)) { (void)driver; return VG
 BGI_EXPORT int registerbgifont(void (*font)(void)) { (void)font; return 1; }
 BGI_EXPORT int registerfarbgidriver(void *driver) { (void)driver; return VGA; }
 BGI_EXPORT int registerfarbgifont(void *font) { (void)font; return 1; }
-BGI_EXPORT unsigned setgraphbufsize(unsigned size) { (void)size; return 4096; }
+/* The flood/scan buffer needs no size here (fills use the heap as they
+ * need), but the call returns the previous size, as Borland's does. */
+BGI_EXPORT unsigned setgraphbufsize(unsigned size)
+{
+    static unsigned current = 4096; /* Borland's default */
+    unsigned old = current;
+    current = size;
+    return old;
+}
 BGI_EXPORT void *_graphgetmem(unsigned size) { return malloc(size); }
 BGI_EXPORT void _graphfreemem(void *p, unsigned size) { (void)size; free(p); }
 

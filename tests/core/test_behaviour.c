@@ -1,5 +1,6 @@
 /* Borland's behaviour through graphics.h: current position, styles, write
  * modes, outlines of filled shapes, arcs, fill patterns, flood fill. */
+#include <limits.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -244,6 +245,36 @@ int main(void)
     CHECK_EQ(count_color(301, 301, 399, 399, BLUE), 99 * 98 / 2);
     floodfill(350, 350, WHITE); /* on the border: nothing */
     CHECK_EQ(getpixel(350, 350), WHITE);
+
+    /* getimage's first two words are Borland's: width - 1, height - 1. */
+    {
+        unsigned short *img = malloc(imagesize(10, 20, 13, 21));
+        getimage(10, 20, 13, 21, img);
+        CHECK_EQ(img[0], 3);
+        CHECK_EQ(img[1], 1);
+        getimage(13, 21, 10, 20, img); /* corners in either order */
+        CHECK_EQ(img[0], 3);
+        CHECK_EQ(img[1], 1);
+        putimage(100, 100, img, COPY_PUT);
+        CHECK_EQ(graphresult(), grOk);
+        free(img);
+    }
+    /* setgraphbufsize returns the previous size, 4096 at first. */
+    CHECK_EQ(setgraphbufsize(8192), 4096);
+    CHECK_EQ(setgraphbufsize(100), 8192);
+    CHECK_EQ(setgraphbufsize(4096), 100);
+    /* A negative colour is an index, masked as Borland does: -1 is white in 16 colours. */
+    putpixel(5, 5, -1);
+    CHECK_EQ(getpixel(5, 5), WHITE);
+    putpixel(6, 5, -16);
+    CHECK_EQ(getpixel(6, 5), 0);
+    CHECK(!IS_RGB_COLOR(-1) && IS_RGB_COLOR(COLOR(0, 0, 0)) && IS_RGB_COLOR(COLOR(255, 255, 255)));
+    setcolor(-1);
+    line(0, 7, 9, 7);
+    CHECK_EQ(getpixel(4, 7), WHITE);
+    setfillstyle(SOLID_FILL, INT_MIN);
+    bar(0, 9, 9, 9);
+    CHECK_EQ(getpixel(4, 9), 0);
 
     /* A flood of a large canvas works and stays within its bounds. */
     closegraph();

@@ -18,11 +18,13 @@ extern "C" {
  * right 77, F1 59 ...). The memory backend with no input left waits a bounded
  * virtual time and then gives 27 (Esc); see README "Unattended programs".
  * Before initgraph, on a terminal, the same values (the terminal is raw only
- * during the call, so scanf in between reads lines as usual). */
+ * during the call, so scanf in between reads lines as usual); the scan code
+ * of such a key still comes first if initgraph is called in between. */
 int getch(void);
 /* getche - getch with echo. */
 int getche(void);
-/* kbhit - nonzero when a key is waiting (presents the screen first). */
+/* kbhit - nonzero when a key is waiting (presents the screen first); before
+ * initgraph, on a terminal, what has been typed counts. */
 int kbhit(void);
 /* ungetch - pushes one key back; returns it, or -1 (EOF) if the queue is full. */
 int ungetch(int ch);

@@ -171,7 +171,8 @@ void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver);
 void closegraph(void);
 /* graphresult - the code of the last failed call (grOk if none), then resets it to grOk.
  * grNoLoadMem also when a drawing in a COLOR() found no memory for the page's
- * 32-bit cells (it drew nothing). */
+ * 32-bit cells (it drew nothing; fillpoly and floodfill give grNoScanMem and
+ * grNoFloodMem then, as for their own memory). */
 int graphresult(void);
 /* grapherrormsg - Borland's message for an error code (static string, never NULL). */
 char *grapherrormsg(int errorcode);

@@ -44,14 +44,18 @@ static int tty_read_byte(int timeout_ms)
     }
 }
 
-static int tty_getch(void)
+/* Reads the terminal into tty_q, in raw mode for the call only: with wait,
+ * until a key is there; without, only what was already typed (bytes typed
+ * while the terminal was cooked become readable once it is raw). An escape
+ * sequence in progress gets BGI_ESC_TIMEOUT_MS to complete either way.
+ * True when a key is waiting. */
+static bool tty_fill(bool wait)
 {
-    int c = bgi_keyq_get(&tty_q);
-    if (c >= 0)
-        return c;
+    if (!bgi_keyq_empty(&tty_q))
+        return true;
     struct termios old, raw;
     if (tcgetattr(0, &old) < 0)
-        return fgetc(stdin);
+        return false;
     raw = old;
     raw.c_iflag &= ~(tcflag_t)(ICRNL | INLCR | IGNCR | IXON); /* Enter is 13, as in DOS */
     raw.c_lflag &= ~(tcflag_t)(ICANON | ECHO | IEXTEN);
@@ -59,20 +63,35 @@ static int tty_getch(void)
     raw.c_cc[VTIME] = 0;
     bgi_restore_tty(0, &old, &raw); /* Ctrl+C or a crash in here still restores it */
     tcsetattr(0, TCSANOW, &raw);
-    while (bgi_keyq_empty(&tty_q)) {
-        int b = tty_read_byte(bgi_termesc_pending(&tty_esc) ? BGI_ESC_TIMEOUT_MS : -1);
+    for (;;) {
+        bool pending = bgi_termesc_pending(&tty_esc);
+        if (!bgi_keyq_empty(&tty_q) && !pending)
+            break;
+        int b = tty_read_byte(pending ? BGI_ESC_TIMEOUT_MS : wait && bgi_keyq_empty(&tty_q) ? -1 : 0);
         if (b == -1) {
+            if (!pending)
+                break; /* nothing typed (kbhit) */
             bgi_termesc_flush(&tty_esc, &tty_q);
         } else if (b == -2) {
             bgi_termesc_flush(&tty_esc, &tty_q);
             if (bgi_keyq_empty(&tty_q))
                 bgi_keyq_put(&tty_q, 27); /* the terminal is gone: Esc, as when input ends */
+            break;
         } else {
             bgi_termesc_feed(&tty_esc, (unsigned char)b, &tty_q);
         }
     }
     tcsetattr(0, TCSANOW, &old);
     bgi_restore_tty_done();
+    return !bgi_keyq_empty(&tty_q);
+}
+
+static int tty_getch(void)
+{
+    struct termios t;
+    if (tcgetattr(0, &t) < 0)
+        return fgetc(stdin);
+    tty_fill(true);
     return bgi_keyq_get(&tty_q);
 }
 
@@ -128,6 +147,11 @@ BGI_EXPORT int bgi_getch(struct bgi *g)
         pushed_back = -1;
         return c;
     }
+    /* the scan code of an extended key read in text mode comes next, even
+     * if initgraph came in between */
+    int waiting = bgi_keyq_get(&tty_q);
+    if (waiting >= 0)
+        return waiting;
     fflush(stdout); /* a prompt printed before the key is read shows first */
     if (!g->opened && isatty(0) && !getenv("BGI_INPUT"))
         return tty_getch();
@@ -149,6 +173,10 @@ BGI_EXPORT int bgi_kbhit(struct bgi *g)
     bgi_present(g, false);
     if (pushed_back >= 0 || !bgi_keyq_empty(&tty_q)) /* the scan code of a text-mode getch waits */
         return 1;
+    if (!g->opened && isatty(0) && !getenv("BGI_INPUT")) {
+        fflush(stdout); /* the prompt of a text-mode kbhit loop */
+        return tty_fill(false);
+    }
     bgi_input *in = input_of(g);
     if (!bgi_keyq_empty(&in->q) || bgi_input_poll(in, 0))
         return 1;

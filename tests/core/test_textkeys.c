@@ -20,6 +20,7 @@
 
 #include "check.h"
 #include "conio.h"
+#include "graphics.h"
 
 static void child(const char *slave, int report)
 {
@@ -44,6 +45,21 @@ static void child(const char *slave, int report)
     int n = 0;
     if (scanf("%d", &n) == 1)
         fprintf(out, "scanf %d\n", n);
+    /* a text-mode kbhit loop ends when a key is typed */
+    fprintf(out, "looping\n");
+    long spins = 0;
+    while (!kbhit())
+        spins++;
+    fprintf(out, "kbhit-getch %d\n", getch());
+    /* an arrow read in text mode: its scan code still comes first after initgraph */
+    fprintf(out, "text %d\n", getch());
+    setenv("BGI_BACKEND", "memory", 1);
+    setenv("BGI_INPUT", "q", 1);
+    int gd = DETECT, gm;
+    initgraph(&gd, &gm, "");
+    int a = getch(), b = getch();
+    fprintf(out, "graphics %d %d\n", a, b);
+    closegraph();
     _exit(0);
 }
 
@@ -138,6 +154,21 @@ int main(void)
     echo[ne] = 0;
     CHECK(strstr(echo, "42") != NULL);
     CHECK(strchr(echo, 'a') == NULL && strchr(echo, 'Z') == NULL);
+    /* kbhit before initgraph */
+    CHECK(fscanf(in, " %63s", line) == 1 && strcmp(line, "looping") == 0);
+    CHECK(write(m, "k", 1) == 1);
+    int k = -1;
+    CHECK(fscanf(in, " kbhit-getch %d", &k) == 1);
+    CHECK_EQ(k, 'k');
+    /* Down in text mode, then initgraph: 0 in text mode, 80 first in graphics */
+    wait_raw(m);
+    CHECK(write(m, "\x1b[B", 3) == 3);
+    int t0 = -1, g1 = -1, g2 = -1;
+    CHECK(fscanf(in, " text %d", &t0) == 1);
+    CHECK_EQ(t0, 0);
+    CHECK(fscanf(in, " graphics %d %d", &g1, &g2) == 2);
+    CHECK_EQ(g1, 80);
+    CHECK_EQ(g2, 'q');
     int st = 0;
     waitpid(pid, &st, 0);
     CHECK(WIFEXITED(st) && WEXITSTATUS(st) == 0);

@@ -13,40 +13,7 @@
 #include "display/convert.h"
 #include "input/input.h"
 #include "check.h"
-
-static const bgi_pixfmt formats[] = { BGI_PIX_XRGB8888, BGI_PIX_XBGR8888, BGI_PIX_RGB888,
-                                      BGI_PIX_BGR888, BGI_PIX_RGB565, BGI_PIX_BGR565 };
-
-/* The device bytes of colour rgb, from each format's definition. */
-static int ref_bytes(bgi_pixfmt f, uint32_t rgb, uint8_t out[4])
-{
-    uint8_t r = rgb >> 16, g = rgb >> 8, b = rgb;
-    uint16_t v;
-    switch (f) {
-    case BGI_PIX_XRGB8888: out[0] = b; out[1] = g; out[2] = r; out[3] = 0; return 4;
-    case BGI_PIX_XBGR8888: out[0] = r; out[1] = g; out[2] = b; out[3] = 0; return 4;
-    case BGI_PIX_RGB888: out[0] = b; out[1] = g; out[2] = r; return 3;
-    case BGI_PIX_BGR888: out[0] = r; out[1] = g; out[2] = b; return 3;
-    case BGI_PIX_RGB565:
-        v = (uint16_t)(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3));
-        out[0] = v & 0xff; out[1] = v >> 8; return 2;
-    case BGI_PIX_BGR565:
-        v = (uint16_t)(((b >> 3) << 11) | ((g >> 2) << 5) | (r >> 3));
-        out[0] = v & 0xff; out[1] = v >> 8; return 2;
-    default: return 0;
-    }
-}
-
-static void fill_page(bgi_canvas *c, uint32_t seed)
-{
-    for (int y = 0; y < c->h; y++)
-        for (int x = 0; x < c->w; x++) {
-            uint32_t v = (uint32_t)(x * 7 + y * 13) + seed;
-            bgi_canvas_store(c, x, y, (x + y) % 5 == 0
-                                          ? (bgi_cell)(BAREBGI_RGB_FLAG | ((v * 2654435761u) & 0xffffff))
-                                          : (bgi_cell)(v & 0xff));
-        }
-}
+#include "refpix.h"
 
 /* What logical pixel (lx, ly) must show: the shape over the page. */
 static uint32_t want_rgb(const bgi_canvas *page, const uint32_t *lut, bool shown, int cx, int cy,
@@ -59,8 +26,7 @@ static uint32_t want_rgb(const bgi_canvas *page, const uint32_t *lut, bool shown
         if (c == '.')
             return 0xffffff;
     }
-    bgi_cell c = bgi_canvas_get(page, lx, ly);
-    return (c & BAREBGI_RGB_FLAG) ? (c & 0xffffff) : lut[c & 0xff];
+    return cell_rgb(bgi_canvas_get(page, lx, ly), lut);
 }
 
 /* Every byte of the device: black letterbox, the page, the cursor. */
@@ -151,8 +117,8 @@ int main(void)
     uint32_t lut[256];
     for (int i = 0; i < 256; i++)
         lut[i] = (uint32_t)(i * 0x010203u + 0x405060u) & 0xffffff;
-    for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++)
+    for (size_t i = 0; i < sizeof all_formats / sizeof all_formats[0]; i++)
         for (int scale = 1; scale <= 3; scale++)
-            run(formats[i], scale, lut);
+            run(all_formats[i], scale, lut);
     return check_result("test-cursor");
 }

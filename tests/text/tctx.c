@@ -18,17 +18,8 @@ struct bgi *tctx_new(int w, int h)
     g->w = w;
     g->h = h;
     g->maxcolor = 15;
-    g->color = 15;
-    bgi_viewport_set(g, 0, 0, w - 1, h - 1, true);
-    g->linestyle = SOLID_LINE;
-    g->upattern = 0xFFFF;
-    g->thickness = NORM_WIDTH;
-    g->text.font = DEFAULT_FONT;
-    g->text.direction = HORIZ_DIR;
-    g->text.charsize = 1;
-    g->text.horiz = LEFT_TEXT;
-    g->text.vert = TOP_TEXT;
-    g->text.multx = g->text.divx = g->text.multy = g->text.divy = 1;
+    bgi_graphdefaults(g); /* the state initgraph leaves: white, default font, whole-screen viewport */
+    g->pages[0].dirty = bgi_rect_empty();
     g->fonts = bgi_fonts_new();
     return g;
 }

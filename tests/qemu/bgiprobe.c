@@ -19,7 +19,6 @@
  */
 #include <errno.h>
 #include <fcntl.h>
-#include <grp.h>
 #include <linux/kd.h>
 #include <linux/vt.h>
 #include <signal.h>
@@ -32,6 +31,7 @@
 
 #include "config.h"
 #include "graphics.h"
+#include "guest_user.h"
 #include "display/display.h"
 #include "input/input.h"
 
@@ -324,20 +324,7 @@ int main(int argc, char **argv)
 {
     int a = 1;
     make_lut();
-    long uid = -1, gid = -1;
-    while (a + 1 < argc && strncmp(argv[a], "--", 2) == 0) {
-        if (strcmp(argv[a], "--uid") == 0)
-            uid = strtol(argv[a + 1], NULL, 10);
-        else if (strcmp(argv[a], "--gid") == 0)
-            gid = strtol(argv[a + 1], NULL, 10);
-        a += 2;
-    }
-    if (gid >= 0) {
-        gid_t g = (gid_t)gid;
-        if (setgroups(1, &g) != 0 || setgid(g) != 0)
-            return 2;
-    }
-    if (uid >= 0 && setuid((uid_t)uid) != 0)
+    if (guest_user_options(argc, argv, &a) < 0)
         return 2;
     if (a >= argc) {
         fprintf(stderr, "usage: bgiprobe [--uid N] [--gid N] expect|show|hold|which|state|kboff ...\n");

@@ -39,7 +39,6 @@
  *                           on the VT: printf through the DOS text layer)
  * Options before the command: --uid N --gid N (drop privileges first).
  */
-#include <grp.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -49,6 +48,7 @@
 
 #include "barebgi.h"
 #include "graphics.h"
+#include "guest_user.h"
 
 static const char *const steps[] = { "shapes", "palette", "hidden", "flip", "back", NULL };
 
@@ -339,20 +339,7 @@ static int cmd_hash(void)
 int main(int argc, char **argv)
 {
     int a = 1;
-    long uid = -1, gid = -1;
-    while (a + 1 < argc && strncmp(argv[a], "--", 2) == 0) {
-        if (strcmp(argv[a], "--uid") == 0)
-            uid = strtol(argv[a + 1], NULL, 10);
-        else if (strcmp(argv[a], "--gid") == 0)
-            gid = strtol(argv[a + 1], NULL, 10);
-        a += 2;
-    }
-    if (gid >= 0) {
-        gid_t g = (gid_t)gid;
-        if (setgroups(1, &g) != 0 || setgid(g) != 0)
-            return 2;
-    }
-    if (uid >= 0 && setuid((uid_t)uid) != 0)
+    if (guest_user_options(argc, argv, &a) < 0)
         return 2;
     const char *cmd = a < argc ? argv[a] : "show";
     const char *arg = a + 1 < argc ? argv[a + 1] : NULL;

@@ -64,6 +64,22 @@ static void plot8(int h, int k, int x, int y)
     put(h - x, k - y); put(h - y, k - x); put(h + y, k - x); put(h + x, k - y);
 }
 
+/* The midpoint circle, correct. */
+static void good_circle(int h, int k, int r)
+{
+    int x = 0, y = r, d = 1 - r;
+    while (x <= y) {
+        plot8(h, k, x, y);
+        if (d < 0) {
+            d += 2 * x + 3;
+        } else {
+            d += 2 * (x - y) + 5;
+            y--;
+        }
+        x++;
+    }
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : ".";
@@ -74,17 +90,7 @@ int main(int argc, char **argv)
     good_line(5, 40, 60, 10);
     if (save(dir, "good-line"))
         return 1;
-    x = 0, y = 15, d = 1 - 15;
-    while (x <= y) {
-        plot8(32, 24, x, y);
-        if (d < 0) {
-            d += 2 * x + 3;
-        } else {
-            d += 2 * (x - y) + 5;
-            y--;
-        }
-        x++;
-    }
+    good_circle(32, 24, 15);
     if (save(dir, "good-circle"))
         return 1;
 
@@ -148,16 +154,6 @@ int main(int argc, char **argv)
         return 1;
 
     /* a circle drawn with the radius off by one */
-    x = 0, y = 14, d = 1 - 14;
-    while (x <= y) {
-        plot8(32, 24, x, y);
-        if (d < 0) {
-            d += 2 * x + 3;
-        } else {
-            d += 2 * (x - y) + 5;
-            y--;
-        }
-        x++;
-    }
+    good_circle(32, 24, 14);
     return save(dir, "bad-circle-radius") ? 1 : 0;
 }

@@ -88,10 +88,9 @@ static bool tty_fill(bool wait)
 
 static int tty_getch(void)
 {
-    struct termios t;
-    if (tcgetattr(0, &t) < 0)
+    /* waiting, tty_fill returns only with a key; false: not a terminal after all */
+    if (!tty_fill(true))
         return fgetc(stdin);
-    tty_fill(true);
     return bgi_keyq_get(&tty_q);
 }
 

@@ -69,15 +69,16 @@ static int find(const font *fonts, int n, uint32_t cp, int own_only, int *g)
 }
 
 /* Same design as the primary font? (Supplements only fill gaps, so they must
- * draw ASCII letters and digits identically.) */
-static int same_design(const bgi_psf *a, const bgi_psf *b)
+ * draw ASCII letters and digits identically.) other's glyph for c is its own
+ * glyph for c, or with by_position glyph number c (a font in code page order). */
+static int same_design(const bgi_psf *primary, const bgi_psf *other, int by_position)
 {
     for (uint32_t c = '0'; c <= 'z'; c++) {
-        int ga = bgi_psf_lookup_own(a, c), gb = bgi_psf_lookup_own(b, c);
-        if (ga < 0 || gb < 0)
+        int gp = bgi_psf_lookup_own(primary, c), go = by_position ? (int)c : bgi_psf_lookup_own(other, c);
+        if (gp < 0 || go < 0)
             continue;
         for (unsigned r = 0; r < 8; r++)
-            if (bgi_psf_row8(a, (unsigned)ga, r) != bgi_psf_row8(b, (unsigned)gb, r))
+            if (bgi_psf_row8(primary, (unsigned)gp, r) != bgi_psf_row8(other, (unsigned)go, r))
                 return 0;
     }
     return 1;
@@ -89,14 +90,8 @@ static const char *rom_check(const bgi_psf *rom, const bgi_psf *primary)
 {
     if (rom->width != 8 || rom->height != 8 || rom->nglyphs < 256)
         return "not an 8x8 font of 256 glyphs";
-    for (uint32_t c = '0'; c <= 'z'; c++) {
-        int gp = bgi_psf_lookup_own(primary, c);
-        if (gp < 0)
-            continue;
-        for (unsigned r = 0; r < 8; r++)
-            if (bgi_psf_row8(rom, c, r) != bgi_psf_row8(primary, (unsigned)gp, r))
-                return "draws ASCII differently from the primary font (not in code page order?)";
-    }
+    if (!same_design(primary, rom, 1))
+        return "draws ASCII differently from the primary font (not in code page order?)";
     return NULL;
 }
 
@@ -128,7 +123,7 @@ int main(int argc, char **argv)
             err = "not an 8x8 font";
         else if (f->buf && !f->psf.unicode)
             err = "has no Unicode table, cannot map CP437";
-        else if (f->buf && nfonts > 0 && !same_design(&fonts[0].psf, &f->psf))
+        else if (f->buf && nfonts > 0 && !same_design(&fonts[0].psf, &f->psf, 0))
             err = "draws ASCII differently from the primary font";
         else if (f->buf)
             err = NULL;

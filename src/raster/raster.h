@@ -62,4 +62,8 @@ void bgi_raster_arc_ends(int64_t cx, int64_t cy, int64_t rx, int64_t ry, int sta
 
 #include "raster_fns.h"
 
+/* Horizontal span x0..x1 (any order) on row y, patterned: a bar one row high
+ * (dispatch.c; no per-width variant of its own). */
+void bgi_raster_hspan(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t x1, int64_t y, const bgi_paint *p);
+
 #endif

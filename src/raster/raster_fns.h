@@ -15,8 +15,6 @@
 /* ---- spans and rectangles ---- */
 /* Pixel (x,y) with op, if inside clip. */
 void BGI_RFN(bgi_raster_pixel)(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell color, int op);
-/* Horizontal span x0..x1 (any order) on row y, patterned. */
-void BGI_RFN(bgi_raster_hspan)(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t x1, int64_t y, const bgi_paint *p);
 /* Filled rectangle (corners in any order), patterned. */
 void BGI_RFN(bgi_raster_bar)(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_t x1, int64_t y1,
                     const bgi_paint *p);

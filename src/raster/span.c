@@ -113,11 +113,6 @@ void BGI_RFN(bgi_raster_pixel)(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t 
     bgi_canvas_damage(c, (int)x, (int)y, (int)x, (int)y);
 }
 
-void BGI_RFN(bgi_raster_hspan)(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t x1, int64_t y, const bgi_paint *p)
-{
-    BGI_RFN(bgi_raster_bar)(c, clip, x0, y, x1, y, p);
-}
-
 void BGI_RFN(bgi_raster_bar)(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0, int64_t x1, int64_t y1,
                              const bgi_paint *p)
 {

@@ -13,8 +13,22 @@
  *    0..10 for stroked fonts (0 = setusercharsize's ratios).
  *  - Justification places the text's box relative to the anchor point: LEFT
  *    / TOP put the box's left / top edge at it, CENTER the middle (size/2),
- *    RIGHT / BOTTOM the box's far edge (box starts at anchor - size). For
- *    vertical text the box is rotated: textheight wide, textwidth tall.
+ *    RIGHT / BOTTOM the box's far edge (box starts at anchor - size).
+ *  - VERT_DIR text is the horizontal text, justified the same way, turned
+ *    90 degrees counter-clockwise about the anchor: the horizontal
+ *    justification runs along the text (LEFT_TEXT: the text starts at the
+ *    anchor and goes up from it, RIGHT_TEXT: it ends there), the vertical
+ *    one across it (TOP_TEXT: the tops of the letters, which face left, are
+ *    at the anchor, so the box lies right of it; BOTTOM_TEXT: left of it).
+ *    Source: Borland's Turbo C Library Reference: settextstyle's VERT_DIR
+ *    is "bottom to top", the text turned 90 degrees counter-clockwise, and
+ *    settextjustify justifies the text "around the current position"; the
+ *    one reading that keeps both for every justification is the rotation
+ *    of the whole justified box about the anchor. So with the default
+ *    LEFT_TEXT, TOP_TEXT vertical text stands above the anchor, reading up
+ *    from it, as other BGI implementations draw it (issue 11; barebgi
+ *    drew it below the anchor before). The Free Pascal Graph unit's older
+ *    sources justify vertical text on the screen axes instead.
  *  - outtext advances the CP by textwidth only for HORIZ_DIR with
  *    LEFT_TEXT; otherwise the CP stays (Borland's documented rule).
  *  - The bitmap font in a clipping viewport is clipped per character: one
@@ -109,9 +123,18 @@ static void draw_text(struct bgi *g, int x, int y, const unsigned char *s, size_
     int64_t w = f ? bgi_stroke_text_width(f, s, n, stroke_scale(g)) : (int64_t)n * 8 * bitmap_size(g);
     int64_t h = f ? bgi_stroke_text_height(f, stroke_scale(g)) : 8 * (int64_t)bitmap_size(g);
     bool vert = g->text.direction == VERT_DIR;
-    int64_t bw = vert ? h : w, bh = vert ? w : h;
-    int64_t left = bgi_cx(g, x) + just_offset(g->text.horiz, bw, true);
-    int64_t top = bgi_cy(g, y) + just_offset(g->text.vert, bh, false);
+    /* the box of the horizontal text relative to the anchor: columns
+     * along .. along + w - 1, rows across .. across + h - 1 */
+    int64_t along = just_offset(g->text.horiz, w, true), across = just_offset(g->text.vert, h, false);
+    int64_t left, top;
+    if (!vert) {
+        left = bgi_cx(g, x) + along;
+        top = bgi_cy(g, y) + across;
+    } else {
+        /* turned counter-clockwise about the anchor: (dx, dy) -> (dy, -dx) */
+        left = bgi_cx(g, x) + across;
+        top = bgi_cy(g, y) - (along + w - 1);
+    }
     bgi_rect clip = bgi_clip(g);
     bool drawn;
     if (!f) {
@@ -199,6 +222,15 @@ BGI_EXPORT void bgi_setusercharsize(struct bgi *g, int multx, int divx, int mult
     g->text.divx = divx;
     g->text.multy = multy;
     g->text.divy = divy;
+    /* Borland's documentation says the ratios act "only if charsize equals
+     * 0", yet its own example (settextstyle(TRIPLEX_FONT, HORIZ_DIR, 4),
+     * then setusercharsize(1, 3, 1, 1) "Short" and (3, 1, 1, 1) "Wide")
+     * shows them acting at once: Borland's BGI keeps one current scale, which
+     * both calls overwrite. So a stroked font switches to USER_CHAR_SIZE
+     * here (gettextsettings then reports charsize 0, as Borland's does); the
+     * 8x8 bitmap font is not scaled by ratios and keeps its size. */
+    if (g->text.font != DEFAULT_FONT)
+        g->text.charsize = USER_CHAR_SIZE;
 }
 
 BGI_EXPORT void bgi_gettextsettings(struct bgi *g, struct textsettingstype *info)

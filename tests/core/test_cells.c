@@ -90,7 +90,7 @@ static void s_text(void)
     settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
     outtextxy(5, 5, "\xC9\xCD\xCD\xBB byte and wide cells");
     settextstyle(DEFAULT_FONT, VERT_DIR, 2);
-    outtextxy(620, 10, "VERT");
+    outtextxy(620, 73, "VERT"); /* reads up from the anchor */
     settextstyle(TRIPLEX_FONT, HORIZ_DIR, 3);
     outtextxy(20, 200, "Triplex");
     settextstyle(DEFAULT_FONT, HORIZ_DIR, 4);

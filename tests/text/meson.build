@@ -11,7 +11,7 @@ exe = executable('test_text_font8x8', 'test_font8x8.c', text_psf_src, 'tctx.c',
 test('text_font8x8', exe, args : text_rom_args + [text_consolefont] + text_consolefont_supplements,
   suite : 'text')
 
-foreach t : ['bitmap', 'jhf', 'stroke', 'api']
+foreach t : ['bitmap', 'jhf', 'stroke', 'api', 'borland']
   exe = executable('test_text_' + t, 'test_' + t + '.c', text_test_common,
     include_directories : text_test_inc,
     link_with : libbarebgi.get_static_lib(),

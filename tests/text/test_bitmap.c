@@ -104,9 +104,9 @@ static void test_scenes(struct bgi *g)
         bgi_outtextxy(g, 2, 2, "Hello, BGI!");
         bgi_outtextxy(g, 2, 2 + 10 * n, "\xC9\xCD\xCD\xBB \xDA\xC4\xBF \xB0\xB1\xB2\xDB \x01\x02\x03");
         bgi_settextstyle(g, DEFAULT_FONT, VERT_DIR, n);
-        bgi_settextjustify(g, LEFT_TEXT, BOTTOM_TEXT); /* reads upwards from the anchor */
-        bgi_outtextxy(g, W - 10 * n, H - 2, "Vertical");
-        bgi_settextjustify(g, LEFT_TEXT, TOP_TEXT);
+        /* reads upwards from the anchor, the box right of it: the picture of
+         * the old LEFT_TEXT, BOTTOM_TEXT at H - 2 (same checksums) */
+        bgi_outtextxy(g, W - 10 * n, H - 3, "Vertical");
         char name[32];
         snprintf(name, sizeof name, "bitmap_size%d", n);
         tctx_png(g, name);
@@ -134,14 +134,19 @@ static void test_justify(struct bgi *g)
     CHECK_BOX(box_of(g, 100, 50, BLK2), 100, 42, 115, 49);
     bgi_settextjustify(g, RIGHT_TEXT, BOTTOM_TEXT);
     CHECK_BOX(box_of(g, 100, 50, BLK2), 84, 42, 99, 49);
-    /* vertical: the box is 8 wide and 16 tall */
+    /* vertical: the box is 8 wide and 16 tall, the horizontal box turned
+     * counter-clockwise about the anchor: (dx, dy) -> (dy, -dx) */
     bgi_settextstyle(g, DEFAULT_FONT, VERT_DIR, 1);
-    bgi_settextjustify(g, LEFT_TEXT, TOP_TEXT);
-    CHECK_BOX(box_of(g, 100, 50, BLK2), 100, 50, 107, 65);
-    bgi_settextjustify(g, CENTER_TEXT, CENTER_TEXT);
-    CHECK_BOX(box_of(g, 100, 50, BLK2), 96, 42, 103, 57);
-    bgi_settextjustify(g, RIGHT_TEXT, BOTTOM_TEXT);
-    CHECK_BOX(box_of(g, 100, 50, BLK2), 92, 34, 99, 49);
+    bgi_settextjustify(g, LEFT_TEXT, TOP_TEXT); /* starts at the anchor, reads up */
+    CHECK_BOX(box_of(g, 100, 50, BLK2), 100, 35, 107, 50);
+    bgi_settextjustify(g, CENTER_TEXT, CENTER_TEXT); /* columns 92..107 -> rows 43..58 */
+    CHECK_BOX(box_of(g, 100, 50, BLK2), 96, 43, 103, 58);
+    bgi_settextjustify(g, RIGHT_TEXT, BOTTOM_TEXT); /* ends at the anchor, left of it */
+    CHECK_BOX(box_of(g, 100, 50, BLK2), 92, 51, 99, 66);
+    bgi_settextjustify(g, LEFT_TEXT, BOTTOM_TEXT);
+    CHECK_BOX(box_of(g, 100, 50, BLK2), 92, 35, 99, 50);
+    bgi_settextjustify(g, RIGHT_TEXT, TOP_TEXT);
+    CHECK_BOX(box_of(g, 100, 50, BLK2), 100, 51, 107, 66);
     /* size 2, centered both ways: 32 x 16 */
     bgi_settextstyle(g, DEFAULT_FONT, HORIZ_DIR, 2);
     bgi_settextjustify(g, CENTER_TEXT, CENTER_TEXT);
@@ -169,7 +174,7 @@ static void test_vertical(struct bgi *g)
     int bad = 0;
     for (int k = 0; k < 2; k++) {
         const uint8_t *gl = bgi_font8x8[k == 0 ? 'A' : 'B'];
-        int top = 20 + (k == 0 ? 8 : 0);
+        int top = 5 + (k == 0 ? 8 : 0); /* LEFT_TEXT: the text ends on row 20, the anchor's */
         for (int y = 0; y < 8; y++)
             for (int x = 0; x < 8; x++) {
                 int on = (gl[x] & (0x80 >> (7 - y))) != 0;
@@ -180,7 +185,7 @@ static void test_vertical(struct bgi *g)
     CHECK_EQ(bad, 0);
     bgi_rect b;
     tctx_count(g, &b);
-    CHECK(b.x0 >= 40 && b.x1 <= 47 && b.y0 >= 20 && b.y1 <= 35);
+    CHECK(b.x0 >= 40 && b.x1 <= 47 && b.y0 >= 5 && b.y1 <= 20);
     /* size 2 vertical: same mapping, 2x2 blocks */
     bgi_settextstyle(g, DEFAULT_FONT, VERT_DIR, 2);
     tctx_clear(g);
@@ -189,7 +194,7 @@ static void test_vertical(struct bgi *g)
     for (int y = 0; y < 16; y++)
         for (int x = 0; x < 16; x++) {
             int on = (bgi_font8x8['A'][x / 2] & (0x80 >> (7 - y / 2))) != 0;
-            if ((tctx_px(g, 40 + x, 20 + y) == 15) != on)
+            if ((tctx_px(g, 40 + x, 5 + y) == 15) != on)
                 bad++;
         }
     CHECK_EQ(bad, 0);
@@ -216,10 +221,8 @@ static void test_clipping(struct bgi *g)
     CHECK_BOX(b, 10, 23, 17, 30);
     /* vertical text: per character too */
     bgi_settextstyle(g, DEFAULT_FONT, VERT_DIR, 1);
-    bgi_settextjustify(g, LEFT_TEXT, BOTTOM_TEXT);
-    b = box_of(g, 0, 20, "\xDB\xDB\xDB\xDB"); /* cells (bottom up) at y 13..20, 5..12, ... */
-    CHECK_BOX(b, 10, 14, 17, 29);            /* box 32 tall ending above y = 30: cells 22..29 and 14..21 fit */
-    bgi_settextjustify(g, LEFT_TEXT, TOP_TEXT);
+    b = box_of(g, 0, 20, "\xDB\xDB\xDB\xDB"); /* cells (bottom up) at y 23..30, 15..22, 7..14, -1..6 */
+    CHECK_BOX(b, 10, 15, 17, 30);            /* the two inside the viewport's rows 10..30 */
     bgi_settextstyle(g, DEFAULT_FONT, HORIZ_DIR, 1);
     /* clipping off: per pixel, to the screen */
     bgi_viewport_set(g, 10, 10, 50, 30, false);

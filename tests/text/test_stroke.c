@@ -136,7 +136,7 @@ static void test_drawing(struct bgi *g)
     long hn = tctx_count(g, &hb);
     bgi_settextstyle(g, SIMPLEX_FONT, VERT_DIR, 4);
     tctx_clear(g);
-    bgi_outtextxy(g, 0, 0, "Abc");
+    bgi_outtextxy(g, 0, w - 1, "Abc"); /* LEFT_TEXT: reads up from the anchor, so the box starts at row 0 */
     bgi_rect vb;
     long vn = tctx_count(g, &vb);
     CHECK(vn > 0 && vn >= hn * 9 / 10 && vn <= hn * 11 / 10);
@@ -147,11 +147,10 @@ static void test_drawing(struct bgi *g)
     CHECK(vb.x1 < h + 2 && vb.y1 < w + 2);
     /* the start of the text is at the bottom: the 'A' is in the lower part */
     tctx_clear(g);
-    bgi_outtextxy(g, 0, 0, "A");
+    bgi_outtextxy(g, 0, 300, "A");
     bgi_rect ab;
     tctx_count(g, &ab);
     tctx_clear(g);
-    bgi_settextjustify(g, LEFT_TEXT, BOTTOM_TEXT);
     bgi_outtextxy(g, 0, 300, "A   ");
     bgi_rect ab2;
     tctx_count(g, &ab2);

@@ -136,7 +136,8 @@ static int open_graphics(struct bgi *g, int w, int h, int colors)
 
 BGI_EXPORT void bgi_initgraph(struct bgi *g, int *graphdriver, int *graphmode, const char *path)
 {
-    (void)path; /* the DOS directory of the .BGI files: drivers are built in */
+    /* the DOS directory of the .BGI and .CHR files: drivers are built in,
+     * Borland's fonts are looked for there when it is a directory here */
     int driver = graphdriver ? *graphdriver : DETECT;
     int mode = graphmode ? *graphmode : VGAHI;
     if (driver == DETECT) {
@@ -166,6 +167,8 @@ BGI_EXPORT void bgi_initgraph(struct bgi *g, int *graphdriver, int *graphmode, c
         *graphdriver = driver;
     if (graphmode)
         *graphmode = mode;
+    if (g->fonts)
+        bgi_fonts_set_driver_dir(g->fonts, path);
 }
 
 BGI_EXPORT int bgi_initwindow(struct bgi *g, int width, int height)

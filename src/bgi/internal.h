@@ -83,6 +83,7 @@ const uint32_t *bgi_palette_lut(struct bgi *g);
 /* The text room's font cache (src/text/text.h). */
 struct bgi_fonts *bgi_fonts_new(void);
 void bgi_fonts_free(struct bgi_fonts *fonts);
+void bgi_fonts_set_driver_dir(struct bgi_fonts *fonts, const char *path);
 
 /* Shared by draw.c and fill.c. */
 void bgi_outline_rect(struct bgi *g, int64_t l, int64_t t, int64_t r, int64_t b);

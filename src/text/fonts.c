@@ -1,11 +1,14 @@
 /*
  * fonts.c - a context's table of stroked fonts, loaded lazily.
  *
- * Borland's ten .CHR fonts are replaced by the Hershey faces of Debian's
- * hershey-fonts-data that look most like them, read on first use from
- * $BGI_FONTDIR or else BAREBGI_HERSHEY_DIR (meson option hershey_dir), and
+ * Borland font 1..10 is, in this order: Borland's own .CHR file (TRIP.CHR,
+ * ...; any case of the name) from the directory initgraph was given when
+ * that is a directory here, then from $BGI_FONTDIR; else the Hershey face
+ * of Debian's hershey-fonts-data that looks most like it, read from
+ * $BGI_FONTDIR or else BAREBGI_HERSHEY_DIR (meson option hershey_dir) and
  * scaled to the metrics of Borland's own files (org_to_cap / org_to_dec of
- * each .CHR header), so textheight and layouts match Borland's.
+ * each .CHR header), so textheight and layouts match Borland's. A .CHR that
+ * is there but malformed is grInvalidFont (Borland's answer), not replaced.
  *
  *  font              Borland file  Hershey face            cap  dec
  *  TRIPLEX_FONT      TRIP.CHR      rowmant (Roman triplex)  24   -6
@@ -18,11 +21,15 @@
  *  COMPLEX_FONT      LCOM.CHR      timesr (Times roman)     28   -6
  *  EUROPEAN_FONT     EURO.CHR      rowmand (Roman duplex)   45   -9
  *  BOLD_FONT         BOLD.CHR      timesrb (Times bold)     53   -6
+ *
+ * installuserfont's files are .CHR or .jhf, told apart by their first bytes.
  */
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -32,13 +39,15 @@
 #include "../bgi/log.h"
 
 static const struct {
-    const char *file;
+    const char *chr, *file;
     int cap, dec;
 } builtin[11] = {
-    { NULL, 0, 0 },
-    { "rowmant.jhf", 24, -6 },   { "futural.jhf", 7, -1 }, { "futuram.jhf", 25, -6 }, { "gothiceng.jhf", 25, -6 },
-    { "scripts.jhf", 25, -11 },  { "rowmans.jhf", 28, -6 }, { "scriptc.jhf", 24, -6 }, { "timesr.jhf", 28, -6 },
-    { "rowmand.jhf", 45, -9 },   { "timesrb.jhf", 53, -6 },
+    { NULL, NULL, 0, 0 },
+    { "TRIP.CHR", "rowmant.jhf", 24, -6 },  { "LITT.CHR", "futural.jhf", 7, -1 },
+    { "SANS.CHR", "futuram.jhf", 25, -6 },  { "GOTH.CHR", "gothiceng.jhf", 25, -6 },
+    { "SCRI.CHR", "scripts.jhf", 25, -11 }, { "SIMP.CHR", "rowmans.jhf", 28, -6 },
+    { "TSCR.CHR", "scriptc.jhf", 24, -6 },  { "LCOM.CHR", "timesr.jhf", 28, -6 },
+    { "EURO.CHR", "rowmand.jhf", 45, -9 },  { "BOLD.CHR", "timesrb.jhf", 53, -6 },
 };
 
 #define NSLOTS (BGI_FIRST_USER_FONT + BGI_MAX_USER_FONTS)
@@ -49,11 +58,17 @@ struct bgi_fonts {
         bgi_stroke_font *font;  /* NULL until loaded */
     } slot[NSLOTS];
     int nuser;
+    char *driver_dir; /* initgraph's directory, when it is one */
 };
 
 const char *bgi_fonts_hershey_file(int font)
 {
     return font >= 1 && font <= 10 ? builtin[font].file : NULL;
+}
+
+const char *bgi_fonts_chr_file(int font)
+{
+    return font >= 1 && font <= 10 ? builtin[font].chr : NULL;
 }
 
 struct bgi_fonts *bgi_fonts_new(void)
@@ -69,6 +84,7 @@ void bgi_fonts_free(struct bgi_fonts *fonts)
         free(fonts->slot[i].path);
         bgi_stroke_font_free(fonts->slot[i].font);
     }
+    free(fonts->driver_dir);
     free(fonts);
 }
 
@@ -123,9 +139,10 @@ static void bgi_log_font_error(const char *path, int err)
     bgi_log_info("stroked font %s: %s", path,
                  err == grFontNotFound ? "not found (set BGI_FONTDIR?), using DEFAULT_FONT"
                  : err == grNoFontMem  ? "out of memory"
-                                       : "not a valid Hershey .jhf font, using DEFAULT_FONT");
+                                       : "not a valid Borland .CHR or Hershey .jhf font, using DEFAULT_FONT");
 }
 
+/* A .CHR (by its signature) or a .jhf; cap and dec scale a .jhf (0: its own). */
 static int load(const char *path, int cap, int dec, bgi_stroke_font **out)
 {
     char *buf = NULL;
@@ -133,8 +150,13 @@ static int load(const char *path, int cap, int dec, bgi_stroke_font **out)
     int err = read_file(path, &buf, &len);
     if (err != grOk)
         return err;
-    err = bgi_jhf_load(buf, len, cap, dec, out);
+    if (bgi_chr_is_chr(buf, len))
+        err = bgi_chr_load(buf, len, out, NULL);
+    else
+        err = bgi_jhf_load(buf, len, cap, dec, out);
     free(buf);
+    if (err == grOk)
+        bgi_log_debug("stroked font %s loaded", path);
     return err;
 }
 
@@ -151,6 +173,72 @@ static char *join(const char *dir, const char *name)
     return p;
 }
 
+/* dir/name, or the entry of dir whose name is name in another case (DOS
+ * names: TRIP.CHR, trip.chr, Trip.Chr); NULL if neither is there. */
+static char *find_in(const char *dir, const char *name)
+{
+    char *p = join(dir, name);
+    if (!p || access(p, F_OK) == 0)
+        return p;
+    free(p);
+    DIR *d = opendir(dir);
+    if (!d)
+        return NULL;
+    char *found = NULL;
+    for (struct dirent *e; !found && (e = readdir(d));)
+        if (strcasecmp(e->d_name, name) == 0)
+            found = join(dir, e->d_name);
+    closedir(d);
+    return found;
+}
+
+/* Looks for name in initgraph's directory, then in $BGI_FONTDIR, and loads
+ * the first found into *out. grFontNotFound when it is in neither. */
+static int load_borland(const struct bgi_fonts *fonts, const char *name, int cap, int dec, bgi_stroke_font **out)
+{
+    const char *env = getenv("BGI_FONTDIR");
+    const char *dirs[2] = { fonts->driver_dir, env && *env ? env : NULL };
+    for (int i = 0; i < 2; i++) {
+        if (!dirs[i])
+            continue;
+        char *path = find_in(dirs[i], name);
+        if (!path)
+            continue;
+        int err = load(path, cap, dec, out);
+        if (err != grOk)
+            bgi_log_font_error(path, err);
+        free(path);
+        if (err != grFontNotFound)
+            return err;
+    }
+    return grFontNotFound;
+}
+
+void bgi_fonts_set_driver_dir(struct bgi_fonts *fonts, const char *path)
+{
+    const char *dir = path && *path ? path : "."; /* Turbo C: "" is the current directory */
+    struct stat st;
+    bool usable = path && stat(dir, &st) == 0 && S_ISDIR(st.st_mode);
+    if (path && !usable) {
+        /* A DOS path ("C:\\TC\\BGI", the usual one) is expected and harmless
+         * (the drivers are built in): said with BGI_DEBUG only. Any other
+         * path that is not a directory is probably a mistake: said always. */
+        bool dos = strchr(path, '\\') || (path[0] && path[1] == ':');
+        bgi_log(dos ? BGI_LOG_DEBUG : BGI_LOG_INFO,
+                "initgraph's path \"%s\" is not a directory here: .CHR fonts are looked for in BGI_FONTDIR, "
+                "else the Hershey equivalents are used",
+                path);
+    }
+    free(fonts->driver_dir);
+    fonts->driver_dir = usable ? strdup(dir) : NULL;
+    /* each initgraph looks again (the directory, BGI_FONTDIR or the files
+     * may have changed since), as Borland's closegraph forgets its fonts */
+    for (int i = 1; i < NSLOTS; i++) {
+        bgi_stroke_font_free(fonts->slot[i].font);
+        fonts->slot[i].font = NULL;
+    }
+}
+
 int bgi_fonts_get(struct bgi_fonts *fonts, int font, const bgi_stroke_font **out)
 {
     *out = NULL;
@@ -162,22 +250,29 @@ int bgi_fonts_get(struct bgi_fonts *fonts, int font, const bgi_stroke_font **out
     }
     int err;
     if (font <= 10) {
-        char *path = join(font_dir(), builtin[font].file);
-        if (!path)
-            return grNoFontMem;
-        err = load(path, builtin[font].cap, builtin[font].dec, &fonts->slot[font].font);
-        if (err != grOk)
-            bgi_log_font_error(path, err);
-        free(path);
+        err = load_borland(fonts, builtin[font].chr, 0, 0, &fonts->slot[font].font);
+        if (err == grFontNotFound) {
+            char *path = join(font_dir(), builtin[font].file);
+            if (!path)
+                return grNoFontMem;
+            err = load(path, builtin[font].cap, builtin[font].dec, &fonts->slot[font].font);
+            if (err != grOk)
+                bgi_log_font_error(path, err);
+            free(path);
+        }
     } else {
         const char *path = fonts->slot[font].path;
         err = load(path, 0, 0, &fonts->slot[font].font);
-        if (err == grFontNotFound && path[0] != '/') { /* a bare name: look in the font directory too */
-            char *alt = join(font_dir(), path);
-            if (!alt)
-                return grNoFontMem;
-            err = load(alt, 0, 0, &fonts->slot[font].font);
-            free(alt);
+        if (err == grFontNotFound && !strchr(path, '/')) {
+            /* a bare name: initgraph's directory, BGI_FONTDIR, the Hershey directory */
+            err = load_borland(fonts, path, 0, 0, &fonts->slot[font].font);
+            if (err == grFontNotFound) {
+                char *alt = find_in(font_dir(), path);
+                if (alt) {
+                    err = load(alt, 0, 0, &fonts->slot[font].font);
+                    free(alt);
+                }
+            }
         }
         if (err != grOk)
             bgi_log_font_error(path, err);

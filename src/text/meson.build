@@ -38,5 +38,5 @@ text_font8x8_c = custom_target('font8x8',
   depend_files : text_romfont != '' ? [text_romfont] : [],
   command : [text_fontgen] + text_rom_args + ['@OUTPUT@', '@INPUT@'])
 
-lib_sources += files('../bgi/text_calls.c', 'bitmap.c', 'fonts.c', 'jhf.c', 'stroke.c')
+lib_sources += files('../bgi/text_calls.c', 'bitmap.c', 'chr.c', 'fonts.c', 'jhf.c', 'stroke.c')
 lib_sources += [text_font8x8_c]

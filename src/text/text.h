@@ -74,6 +74,17 @@ typedef struct bgi_stroke_font {
 int bgi_jhf_load(const char *buf, size_t len, int chr_cap, int chr_dec, bgi_stroke_font **out);
 void bgi_stroke_font_free(bgi_stroke_font *f);
 
+/* Parses a Borland .CHR stroked font (chr.c describes the format) into the
+ * same form, in the file's own units (org_to_cap, org_to_dec and the width
+ * table as they are: one unit per pixel at charsize 4). name (5 bytes, may
+ * be NULL) gets the 4-letter font name of the file. Returns grOk,
+ * grInvalidFont (not a .CHR, truncated, an offset or count outside the
+ * file, a glyph without its end) or grNoFontMem. */
+#define BGI_CHR_MAX_BYTES (1u << 17)
+int bgi_chr_load(const void *buf, size_t len, bgi_stroke_font **out, char name[5]);
+/* Does buf start with the .CHR signature "PK\b\b"? */
+bool bgi_chr_is_chr(const void *buf, size_t len);
+
 /* Scale: x by mx/dx, y by my/dy. */
 typedef struct bgi_stroke_scale {
     int mx, dx, my, dy;
@@ -102,11 +113,20 @@ bool bgi_fonts_valid(const struct bgi_fonts *fonts, int font);
  * Returns grOk, or grFontNotFound / grInvalidFont / grNoFontMem /
  * grInvalidFontNum (and *out NULL). */
 int bgi_fonts_get(struct bgi_fonts *fonts, int font, const bgi_stroke_font **out);
-/* installuserfont: registers a .jhf path (loaded on first use); returns the
- * new font number, the existing one for a path already installed, or
- * grError when the table is full / the path is NULL or empty. */
+/* installuserfont: registers a .CHR or .jhf path (loaded on first use, the
+ * kind told by its first bytes); returns the new font number, the existing
+ * one for a path already installed, or grError when the table is full / the
+ * path is NULL or empty. */
 int bgi_fonts_install(struct bgi_fonts *fonts, const char *path);
+/* The directory initgraph was given, searched first for Borland's .CHR
+ * files (and for installuserfont's bare names). Taken only when it is a
+ * directory on this machine ("" is the current directory, as in Turbo C);
+ * a DOS path such as "C:\\TC\\BGI" is not, and is reported. NULL
+ * forgets it. Drops the fonts already loaded (each initgraph looks again). */
+void bgi_fonts_set_driver_dir(struct bgi_fonts *fonts, const char *path);
 /* Which Hershey file stands in for Borland font 1..10 (NULL otherwise). */
 const char *bgi_fonts_hershey_file(int font);
+/* Borland's file name of font 1..10 ("TRIP.CHR", ...; NULL otherwise). */
+const char *bgi_fonts_chr_file(int font);
 
 #endif

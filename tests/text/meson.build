@@ -18,3 +18,25 @@ foreach t : ['bitmap', 'jhf', 'stroke', 'api', 'borland']
     dependencies : lib_deps)
   test('text_' + t, exe, env : text_test_env, suite : 'text', timeout : 30)
 endforeach
+
+# Borland .CHR fonts: mkchr (test-only) writes .CHR files from Hershey
+# glyphs, since Borland's own cannot be in the repository; the fixture is
+# Roman triplex at TRIP.CHR's metrics, which must draw exactly like the
+# Hershey stand-in. test_chrfiles finds .CHR files the way programs do.
+text_chrgen_src = files('chrgen.c')
+text_mkchr = executable('mkchr', 'mkchr.c', text_chrgen_src,
+  include_directories : text_test_inc,
+  link_with : libbarebgi.get_static_lib(),
+  dependencies : lib_deps,
+  install : false)
+text_trip_chr = custom_target('TRIP.CHR',
+  input : get_option('hershey_dir') / 'rowmant.jhf',
+  output : 'TRIP.CHR',
+  command : [text_mkchr, '--name', 'TRIP', '--cap', '24', '--dec', '-6', '@INPUT@', '@OUTPUT@'])
+foreach t : ['chr', 'chrfiles']
+  exe = executable('test_text_' + t, 'test_' + t + '.c', text_test_common, text_chrgen_src,
+    include_directories : text_test_inc,
+    link_with : libbarebgi.get_static_lib(),
+    dependencies : lib_deps)
+  test('text_' + t, exe, args : [text_trip_chr], env : text_test_env, suite : 'text', timeout : 60)
+endforeach

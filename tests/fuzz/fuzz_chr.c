@@ -1,0 +1,48 @@
+/*
+ * fuzz_chr.c - libFuzzer target for the Borland .CHR parser
+ * (src/text/chr.c): parse, and for what loads the metrics at every
+ * charsize and setusercharsize ratio and stroked drawing in both
+ * directions on a small page, clipped and unclipped.
+ */
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "graphics.h"
+#include "text/text.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    bgi_stroke_font *f = NULL;
+    char name[5];
+    if (bgi_chr_load(data, size, &f, name) != grOk)
+        return 0;
+    static const unsigned char text[] = "AZaz09 !~\x01\x7f\x80\xff";
+    size_t n = sizeof text - 1;
+    bgi_canvas page;
+    if (bgi_canvas_init(&page, 64, 48) != 0) {
+        bgi_stroke_font_free(f);
+        return 0;
+    }
+    bgi_pen pen = { 0 };
+    pen.color = 15;
+    pen.style = 0xFFFF;
+    pen.thickness = 1;
+    pen.op = BGI_OP_COPY;
+    bgi_rect clip = { 0, 0, 63, 47 }, inner = { 10, 10, 30, 20 };
+    for (int size = 1; size <= 10; size += 3) {
+        bgi_stroke_scale sc = bgi_stroke_scale_size(size);
+        (void)bgi_stroke_text_width(f, text, n, sc);
+        (void)bgi_stroke_text_height(f, sc);
+        bgi_stroke_draw(&page, clip, f, -5, 3, text, n, sc, 0, &pen);
+        bgi_stroke_draw(&page, inner, f, 12, 40, text, n, sc, 1, &pen);
+    }
+    bgi_stroke_scale user = bgi_stroke_scale_user(size % 7 + 1, 3, 32767, 1);
+    (void)bgi_stroke_text_width(f, text, n, user);
+    bgi_stroke_draw(&page, clip, f, 0, 0, text, n, user, 0, &pen);
+    bgi_canvas_free(&page);
+    bgi_stroke_font_free(f);
+    return 0;
+}

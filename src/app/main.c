@@ -7,6 +7,7 @@
  *   bgilab compare A B     two raster algorithms overlaid
  *   bgilab gallery DIR     every default scene as DIR/NAME.png
  *   bgilab kiosk           the full-screen menu
+ *   bgilab check EXP PROG  a student's program against the reference
  */
 #include <graphics.h>
 #include <barebgi.h>
@@ -14,6 +15,7 @@
 #include <string.h>
 
 #include "app.h"
+#include "check.h"
 
 /* No subcommand: the kiosk when a real display opens, otherwise say why and
  * render the gallery, so that the command is useful over ssh and in CI too. */
@@ -51,9 +53,11 @@ int main(int argc, char **argv)
         return cmd_compare(argc - 1, argv + 1);
     if (!strcmp(cmd, "gallery"))
         return cmd_gallery(argc - 1, argv + 1);
+    if (!strcmp(cmd, "check"))
+        return cmd_check(argc - 1, argv + 1);
     if (!strcmp(cmd, "kiosk"))
         return cmd_kiosk(argc - 1, argv + 1);
-    fprintf(stderr, "bgilab: unknown command '%s' (try: list, run, compare, gallery, kiosk, --help)\n",
+    fprintf(stderr, "bgilab: unknown command '%s' (try: list, run, compare, check, gallery, kiosk, --help)\n",
             cmd);
     return EXIT_USAGE;
 }

@@ -218,7 +218,7 @@ static void explain_circle(struct lab_grade *g, const struct lab_shape *s)
                          g->other ? " (what it drew is elsewhere: see the picture)" : "");
         return;
     }
-    int ref[8] = { 0 }, miss[8] = { 0 };
+    int ref[8] = { 0 }, miss[8] = { 0 }, mine[8] = { 0 };
     double sum_r = 0, sum_x = 0, sum_y = 0;
     int drawn = 0;
     for (int y = 0; y < g->h; y++)
@@ -234,6 +234,8 @@ static void explain_circle(struct lab_grade *g, const struct lab_shape *s)
                 miss[o] += m == LAB_MARK_MISSING;
             }
             if (drawn_at(g, x, y)) {
+                double a = atan2(ey, ex);
+                mine[((int)floor(a / (M_PI / 4)) + 8) % 8]++;
                 sum_r += hypot(ex, ey);
                 sum_x += x;
                 sum_y += y;
@@ -243,7 +245,7 @@ static void explain_circle(struct lab_grade *g, const struct lab_shape *s)
     char list[160] = "";
     int gone = 0;
     for (int o = 0; o < 8; o++)
-        if (ref[o] > 0 && miss[o] * 10 >= ref[o] * 8) {
+        if (ref[o] > 0 && miss[o] * 10 >= ref[o] * 8 && mine[o] * 5 < ref[o]) {
             size_t w = strlen(list);
             snprintf(list + w, sizeof list - w, "%s%d-%d deg", gone ? ", " : "", o * 45, o * 45 + 45);
             gone++;

@@ -1,6 +1,6 @@
 # The lab's tests (suite 'lab'): algorithms against their mathematics and the
 # manual's worked questions, the bgilab command line, golden scene checksums.
-foreach t : ['test_registry', 'test_raster', 'test_geometry']
+foreach t : ['test_registry', 'test_raster', 'test_geometry', 'test_grade']
   exe = executable(t, t + '.c',
     include_directories : [lab_inc, public_inc],
     link_with : [liblab, libbarebgi.get_static_lib()],
@@ -17,3 +17,9 @@ test_kiosk = executable('test_kiosk', 'test_kiosk.c',
   dependencies : lib_deps)
 test('test_kiosk', test_kiosk, args : [bgilab.full_path()],
   depends : bgilab, suite : 'lab', timeout : 60)
+# bgilab check on students' programs (compiled by the test with cc).
+test('test_check', find_program('test_check.sh'),
+  args : [bgilab.full_path(), meson.current_source_dir() / 'students',
+          meson.project_source_root() / 'include', meson.project_build_root(),
+          get_option('b_sanitize') != 'none' ? '-fsanitize=' + get_option('b_sanitize') : ''],
+  depends : [bgilab, libbarebgi.get_shared_lib()], suite : 'lab', timeout : 240)

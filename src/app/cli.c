@@ -7,6 +7,7 @@
 #include "app.h"
 #include "views.h"
 #include "play.h"
+#include "check.h"
 
 void usage(FILE *f)
 {
@@ -21,6 +22,9 @@ void usage(FILE *f)
           "  run NAME --help         the experiment's aim, method, parameters, questions\n"
           "  compare A B [--PARAM VALUE ...] [--out FILE.png]\n"
           "                          two raster algorithms on one grid, differences marked\n"
+          "  check NAME PROGRAM [--PARAM VALUE ...] [--out FILE.png]\n"
+          "                          a student's program against the reference algorithm\n"
+          "  check NAME --class DIR  every program in DIR, with CSV and HTML reports\n"
           "  gallery DIR             every experiment's default scene as DIR/NAME.png\n"
           "  kiosk [--idle SECONDS]  the full-screen menu (arrows, Enter, Esc)\n"
           "NAME is a name from `bgilab list` or the manual's number (e.g. 3).\n",
@@ -108,6 +112,13 @@ void module_help(const struct lab_module *m, FILE *f)
             fprintf(f, "  Q%d. %s\n", i + 1, lists[l][i].q);
             wrap(f, "      ", lists[l][i].a);
         }
+    }
+    const struct check_spec *spec = check_spec_find(m->name);
+    if (spec) {
+        char order[128];
+        check_order_text(spec->input, order, sizeof order);
+        fprintf(f, "The manual's program reads: %s (bgilab check %s PROGRAM feeds it so)\n", order,
+                m->name);
     }
     fputs("Options: --trace (print the step table), --out FILE.png, --step K (grid view at step K)\n", f);
 }

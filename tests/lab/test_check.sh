@@ -14,23 +14,7 @@ CC="cc -std=gnu11 $CFLAGS {src} -o {out} -I$3 -L$4 -lbarebgi -lm -Wl,-rpath,$4"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-check() { # check DESCRIPTION WANTED_STATUS COMMAND...
-    desc=$1; want=$2; shift 2
-    "$@" >"$T/out" 2>"$T/err"; got=$?
-    if [ "$got" != "$want" ]; then
-        echo "FAIL: $desc: exit $got, want $want"; cat "$T/out" "$T/err"; fail=1
-    fi
-}
-has() { # has DESCRIPTION FILE PATTERN
-    if ! grep -qF -- "$3" "$2"; then echo "FAIL: $1: no '$3' in:"; cat "$2"; fail=1; fi
-}
-hasnt() {
-    if grep -qF -- "$3" "$2"; then echo "FAIL: $1: unexpected '$3' in:"; cat "$2"; fail=1; fi
-}
-lines() { # lines DESCRIPTION FILE PATTERN COUNT
-    n=$(grep -cF -- "$3" "$2")
-    if [ "$n" != "$4" ]; then echo "FAIL: $1: $n lines with '$3', want $4:"; cat "$2"; fail=1; fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 run() { # run EXPERIMENT PROGRAM [ARGS...]
     e=$1; p=$2; shift 2
     "$B" check "$e" "$S/$p.c" --cc "$CC" "$@"

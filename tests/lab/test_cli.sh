@@ -11,16 +11,7 @@ export BGI_BACKEND=memory
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
-check() { # check DESCRIPTION WANTED_STATUS COMMAND...
-    desc=$1; want=$2; shift 2
-    "$@" >"$T/out" 2>"$T/err"; got=$?
-    if [ "$got" != "$want" ]; then
-        echo "FAIL: $desc: exit $got, want $want"; cat "$T/out" "$T/err"; fail=1
-    fi
-}
-has() { # has DESCRIPTION FILE PATTERN
-    if ! grep -qF -- "$3" "$2"; then echo "FAIL: $1: no '$3' in:"; cat "$2"; fail=1; fi
-}
+. "$(dirname "$0")/cli_lib.sh"
 
 check "list" 0 "$B" list
 has "list" "$T/out" "dda-line"

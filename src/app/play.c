@@ -56,13 +56,18 @@ static int open_display(void)
     return 0;
 }
 
+/* The footer bar: lab_frame's bottom rows, which no view draws into. */
 static void footer(const char *text)
 {
+    struct lab_frame f;
+    lab_frame_current(&f);
     setfillstyle(SOLID_FILL, BLUE);
-    bar(0, getmaxy() - 11, getmaxx(), getmaxy());
+    bar(0, f.bottom, getmaxx(), getmaxy());
     setcolor(WHITE);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
     settextjustify(LEFT_TEXT, TOP_TEXT);
-    outtextxy(4, getmaxy() - 9, text);
+    outtextxy(4 * f.scale, f.bottom + 2 * f.scale, text);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
 }
 
 /* The grid view: Right/Space step forward, Left back, Home/End, p plays. */

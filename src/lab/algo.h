@@ -7,6 +7,10 @@
 /* The eight points (xc +- x, yc +- y) and (xc +- y, yc +- x): a circle's
  * symmetry, so one octant's computation gives the whole circle. */
 void lab_plot8(struct lab_pixels *px, int xc, int yc, int x, int y, int step, int color);
+/* lab_next_octant - a circle trace's "next pixel" cell: "(x,y)", or "- (x > y)"
+ * when that pixel is past the 45 degree line (the octant ends; the mirror
+ * octant has it). Returns buf. */
+const char *lab_next_octant(char *buf, size_t len, int x, int y);
 /* The four points (xc +- x, yc +- y): an ellipse's symmetry. */
 void lab_plot4(struct lab_pixels *px, int xc, int yc, int x, int y, int step, int color);
 

@@ -20,20 +20,21 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     int xc = lab_int(a, "xc"), yc = lab_int(a, "yc"), rad = lab_int(a, "r");
     r->ideal = (struct lab_shape){ .kind = LAB_SHAPE_ELLIPSE, .cx = xc, .cy = yc, .rx = rad, .ry = rad };
     lab_trace_note(&r->trace, "d0 = 3 - 2r = %d", 3 - 2 * rad);
-    lab_trace_header(&r->trace, "k|x|y|d|next");
+    lab_trace_header(&r->trace, "k|x|y|d|choice|next pixel");
     int x = 0, y = rad, d = 3 - 2 * rad;
+    char nb[48];
     for (int k = 0; x <= y; k++) {
         lab_plot8(&r->pixels, xc, yc, x, y, k, 10 /* LIGHTGREEN */);
         if (x + 1 > y) {
             /* The next x would pass the 45 degree line: the octant is done. */
-            lab_trace_row(&r->trace, "%d|%d|%d|%d|end", k, x, y, d);
+            lab_trace_row(&r->trace, "%d|%d|%d|%d|end|-", k, x, y, d);
             break;
         }
         if (d < 0) {
-            lab_trace_row(&r->trace, "%d|%d|%d|%d|keep y", k, x, y, d);
+            lab_trace_row(&r->trace, "%d|%d|%d|%d|keep y|%s", k, x, y, d, lab_next_octant(nb, sizeof nb, x + 1, y));
             d += 4 * x + 6;
         } else {
-            lab_trace_row(&r->trace, "%d|%d|%d|%d|y-1", k, x, y, d);
+            lab_trace_row(&r->trace, "%d|%d|%d|%d|y-1|%s", k, x, y, d, lab_next_octant(nb, sizeof nb, x + 1, y - 1));
             d += 4 * (x - y) + 10;
             y--;
         }

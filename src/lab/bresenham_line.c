@@ -32,20 +32,22 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     lab_trace_note(&r->trace, "p0 = 2*%s - %s = %ld; p < 0: add %ld; p >= 0: add %ld and step %s",
                    steep ? "dx" : "dy", steep ? "dy" : "dx", 2 * minor - major, 2 * minor,
                    2 * minor - 2 * major, steep ? "x" : "y");
-    lab_trace_header(&r->trace, "k|x|y|p|next");
+    lab_trace_header(&r->trace, "k|x|y|p|choice|next pixel");
 
     long p = 2 * minor - major;
     int x = x1, y = y1;
     for (long k = 0; k <= major; k++) {
         lab_plot(&r->pixels, x, y, (int)k, 10 /* LIGHTGREEN */);
         if (k == major) {
-            lab_trace_row(&r->trace, "%ld|%d|%d|-|end", k, x, y);
+            lab_trace_row(&r->trace, "%ld|%d|%d|-|end|-", k, x, y);
             break;
         }
         /* The decision: p < 0 keeps the minor coordinate, p >= 0 steps it too. */
         int step_minor = p >= 0;
-        lab_trace_row(&r->trace, "%ld|%d|%d|%ld|%s", k, x, y, p,
-                      step_minor ? "both" : steep ? "y only" : "x only");
+        int nx = steep ? x + (step_minor ? sx : 0) : x + sx;
+        int ny = steep ? y + sy : y + (step_minor ? sy : 0);
+        lab_trace_row(&r->trace, "%ld|%d|%d|%ld|%s|(%d,%d)", k, x, y, p,
+                      step_minor ? "both" : steep ? "y only" : "x only", nx, ny);
         p += step_minor ? 2 * minor - 2 * major : 2 * minor;
         if (steep) {
             y += sy;

@@ -2,17 +2,22 @@
 #include <graphics.h>
 
 #include "lab.h"
+#include "views.h"
 
 void lab_caption(const struct lab_module *m)
 {
     char buf[160];
     snprintf(buf, sizeof buf, "Experiment %s: %s", m->number, m->title);
+    /* The text scale of the views (lab_text_scale), so the bar is as high as
+     * lab_frame's top says. */
+    int s = lab_text_scale(getmaxx() + 1, getmaxy() + 1);
     setcolor(WHITE);
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, s);
     settextjustify(LEFT_TEXT, TOP_TEXT);
-    outtextxy(8, 6, buf);
+    outtextxy(8 * s, 6 * s, buf);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
     setcolor(DARKGRAY);
-    line(0, 18, getmaxx(), 18);
+    line(0, 18 * s, getmaxx(), 18 * s);
 }
 
 void lab_label(int x, int y, int color, const char *fmt, ...)

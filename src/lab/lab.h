@@ -103,10 +103,14 @@ enum lab_line_kind { LAB_HEADER, LAB_ROW, LAB_NOTE };
 struct lab_line {
     enum lab_line_kind kind;
     char *text; /* LAB_HEADER / LAB_ROW: cells separated by '|'; LAB_NOTE: free text */
+    int step;   /* the step of the views this line belongs to, -1: set-up, shown always */
 };
 struct lab_trace {
     int n, cap;
     struct lab_line *lines;
+    int rows;           /* LAB_ROW lines so far */
+    int explicit_steps; /* lab_trace_set_step was called */
+    int cur_step;       /* the step of the lines written from now on (explicit_steps) */
 };
 /* lab_trace_header - starts a table: "k|x|y|p". */
 void lab_trace_header(struct lab_trace *t, const char *cells);
@@ -122,6 +126,16 @@ void lab_trace_note(struct lab_trace *t, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+/* lab_trace_set_step - the lines written from now on belong to step k of the
+ * views (-1: to none; they are set-up, shown at every step). Without it, the
+ * k-th LAB_ROW is step k and notes and headers belong to no step. */
+void lab_trace_set_step(struct lab_trace *t, int k);
+/* lab_trace_steps - highest step of any line + 1 (0: no steps). */
+int lab_trace_steps(const struct lab_trace *t);
+/* lab_trace_text_column - column col of the table whose header is line
+ * header holds words (a cell with a letter below the header): such columns
+ * are aligned left, numbers right. */
+int lab_trace_text_column(const struct lab_trace *t, int header, int col);
 /* lab_trace_rows - how many LAB_ROW lines; lab_trace_cell - cell col of the
  * row-th LAB_ROW line (0-based) copied into buf; returns buf, or NULL. */
 int lab_trace_rows(const struct lab_trace *t);

@@ -21,19 +21,20 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     int xc = lab_int(a, "xc"), yc = lab_int(a, "yc"), rad = lab_int(a, "r");
     r->ideal = (struct lab_shape){ .kind = LAB_SHAPE_ELLIPSE, .cx = xc, .cy = yc, .rx = rad, .ry = rad };
     lab_trace_note(&r->trace, "p0 = 1 - r = %d (5/4 - r rounded: same signs)", 1 - rad);
-    lab_trace_header(&r->trace, "k|x|y|p|next");
+    lab_trace_header(&r->trace, "k|x|y|p|choice|next pixel");
     int x = 0, y = rad, p = 1 - rad;
+    char nb[48];
     for (int k = 0;; k++) {
         lab_plot8(&r->pixels, xc, yc, x, y, k, 14 /* YELLOW */);
         if (x + 1 > y) {
-            lab_trace_row(&r->trace, "%d|%d|%d|%d|end", k, x, y, p);
+            lab_trace_row(&r->trace, "%d|%d|%d|%d|end|-", k, x, y, p);
             break;
         }
         if (p < 0) {
-            lab_trace_row(&r->trace, "%d|%d|%d|%d|keep y", k, x, y, p);
+            lab_trace_row(&r->trace, "%d|%d|%d|%d|keep y|%s", k, x, y, p, lab_next_octant(nb, sizeof nb, x + 1, y));
             p += 2 * x + 3;
         } else {
-            lab_trace_row(&r->trace, "%d|%d|%d|%d|y-1", k, x, y, p);
+            lab_trace_row(&r->trace, "%d|%d|%d|%d|y-1|%s", k, x, y, p, lab_next_octant(nb, sizeof nb, x + 1, y - 1));
             p += 2 * (x - y) + 5;
             y--;
         }

@@ -63,6 +63,8 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         r->ideal.xy[2 * i] = lab_iround(xy[2 * i]);
         r->ideal.xy[2 * i + 1] = lab_iround(xy[2 * i + 1]);
     }
+    /* The edge table is set-up (shown at every step); step k is scan line k. */
+    lab_trace_set_step(t, -1);
     lab_trace_note(t, "Edge table (horizontal edges left out):");
     lab_trace_header(t, "edge|ymin|ymax|x at ymin|1/m");
     for (int i = 0; i < n; i++) {
@@ -109,6 +111,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
             if (from < to && ws < sizeof spans)
                 ws += (size_t)snprintf(spans + ws, sizeof spans - ws, "%s%ld..%ld", ws ? " " : "", from, to - 1);
         }
+        lab_trace_set_step(t, k);
         lab_trace_row(t, "%ld|%s|%s", y, xs[0] ? xs : "-", spans[0] ? spans : "-");
     }
     return 0;

@@ -40,3 +40,12 @@ int lab_ellipse_degenerate(struct lab_result *r, int xc, int yc, int rx, int ry,
         }
     return 1;
 }
+
+const char *lab_next_octant(char *buf, size_t len, int x, int y)
+{
+    if (x > y)
+        snprintf(buf, len, "- (x > y)");
+    else
+        snprintf(buf, len, "(%d,%d)", x, y);
+    return buf;
+}

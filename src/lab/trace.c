@@ -2,6 +2,7 @@
  * trace.c - the step trace: tables and notes, kept as text so that the
  * command line, the kiosk's step table and the tests all read the same rows.
  */
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -24,6 +25,8 @@ static void add_line(struct lab_trace *t, enum lab_line_kind kind, const char *f
         return;
     t->lines[t->n].kind = kind;
     t->lines[t->n].text = text;
+    t->lines[t->n].step = t->explicit_steps ? t->cur_step : kind == LAB_ROW ? t->rows : -1;
+    t->rows += kind == LAB_ROW;
     t->n++;
 }
 
@@ -54,6 +57,32 @@ void lab_trace_note(struct lab_trace *t, const char *fmt, ...)
     va_start(ap, fmt);
     add_line(t, LAB_NOTE, fmt, ap);
     va_end(ap);
+}
+
+void lab_trace_set_step(struct lab_trace *t, int k)
+{
+    t->explicit_steps = 1;
+    t->cur_step = k < -1 ? -1 : k;
+}
+
+int lab_trace_steps(const struct lab_trace *t)
+{
+    int n = 0;
+    for (int i = 0; i < t->n; i++)
+        if (t->lines[i].step + 1 > n)
+            n = t->lines[i].step + 1;
+    return n;
+}
+
+int lab_trace_text_column(const struct lab_trace *t, int header, int col)
+{
+    char cell[256];
+    for (int i = header + 1; i < t->n && t->lines[i].kind == LAB_ROW; i++)
+        if (lab_trace_cell_of(t->lines[i].text, col, cell, sizeof cell))
+            for (const char *c = cell; *c; c++)
+                if (isalpha((unsigned char)*c))
+                    return 1;
+    return 0;
 }
 
 int lab_trace_rows(const struct lab_trace *t)
@@ -131,7 +160,10 @@ static void print_table(const struct lab_trace *t, int from, int to, FILE *f)
             n = MAX_COLS;
         for (int c = 0; c < n; c++) {
             lab_trace_cell_of(t->lines[i].text, c, cell, sizeof cell);
-            fprintf(f, "%s%*s", c ? " | " : "", width[c], cell);
+            /* Words (source code, decisions) read left-aligned, numbers right. */
+            int left = t->lines[from].kind == LAB_HEADER && lab_trace_text_column(t, from, c);
+            int w = left ? (c == n - 1 ? 0 : -width[c]) : width[c]; /* no trailing blanks */
+            fprintf(f, "%s%*s", c ? " | " : "", w, cell);
         }
         fputc('\n', f);
         if (t->lines[i].kind == LAB_HEADER) {

@@ -1,9 +1,19 @@
 /*
  * views.c - the pixel grid view: what a student draws on squared paper.
  * Each cell is one pixel of the algorithm's coordinates, the ideal curve is
- * drawn through the cell centres, chosen pixels are filled.
+ * drawn through the cell centres, chosen pixels are filled; beside the grid
+ * the trace table up to the current step.
+ *
+ * The layout is computed first (lab_view_layout, a function of the canvas
+ * size and text scale only) and then drawn, so tests can check it: the
+ * panel is as wide as the text it must hold (columns sized to their widest
+ * cell, notes wrapped at word boundaries, a row too wide for the panel
+ * broken between cells, never inside one), the grid takes the rest of the
+ * width, zooming out below one screen pixel per pixel when the shape is
+ * large, and a long table scrolls so the current row stays above the footer.
  */
 #include <graphics.h>
+#include <ctype.h>
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -11,133 +21,45 @@
 
 #include "views.h"
 
-#define GRID_L 36 /* room for the y labels */
-#define GRID_T 24
-#define GRID_W 372
-#define GRID_H 448
-#define TABLE_L 416
+#define MAX_COLS 16
+#define CELL_MAX 40 /* screen pixels per lab pixel at text scale 1 */
 
-struct grid {
-    int minx, miny, maxx, maxy;
-    int cell; /* screen pixels per lab pixel */
-    int ox, oy; /* screen position of cell (minx, maxy)'s top left corner */
-};
+static int text_scale_override;
 
-static void bounds_add(struct grid *g, int x, int y)
+void lab_set_text_scale(int scale)
 {
-    if (x < g->minx) g->minx = x;
-    if (x > g->maxx) g->maxx = x;
-    if (y < g->miny) g->miny = y;
-    if (y > g->maxy) g->maxy = y;
+    text_scale_override = scale > 0 ? scale : 0;
 }
 
-static void grid_fit(struct grid *g, const struct lab_result *r, const struct lab_result *o)
+int lab_text_scale(int w, int h)
 {
-    g->minx = g->miny = INT_MAX;
-    g->maxx = g->maxy = INT_MIN;
-    for (int i = 0; i < r->pixels.n; i++)
-        bounds_add(g, r->pixels.p[i].x, r->pixels.p[i].y);
-    if (o)
-        for (int i = 0; i < o->pixels.n; i++)
-            bounds_add(g, o->pixels.p[i].x, o->pixels.p[i].y);
-    if (g->minx > g->maxx) {
-        g->minx = g->miny = 0;
-        g->maxx = g->maxy = 0;
-    }
-    /* One cell of margin around everything. */
-    long long w = (long long)g->maxx - g->minx + 3, h = (long long)g->maxy - g->miny + 3;
-    long long cw = GRID_W / w, ch = GRID_H / h;
-    long long cell = cw < ch ? cw : ch;
-    if (cell > 40)
-        cell = 40;
-    if (cell < 1)
-        cell = 1;
-    g->cell = (int)cell;
-    g->ox = GRID_L + (int)((GRID_W - w * cell) / 2) + (int)cell;
-    g->oy = GRID_T + (int)((GRID_H - h * cell) / 2) + (int)cell;
-    if (g->ox < GRID_L) g->ox = GRID_L;
-    if (g->oy < GRID_T) g->oy = GRID_T;
+    if (text_scale_override)
+        return text_scale_override;
+    int s = w / 640 < h / 400 ? w / 640 : h / 400;
+    return s < 1 ? 1 : s > 4 ? 4 : s;
 }
 
-/* Screen position of the top left corner of pixel (x, y)'s cell. */
-static int sx(const struct grid *g, long long x) { return g->ox + (int)((x - g->minx) * g->cell); }
-static int sy(const struct grid *g, long long y) { return g->oy + (int)((g->maxy - y) * g->cell); }
-/* Screen position of a real point (pixel centres at integers). */
-static int fx(const struct grid *g, double x) { return g->ox + lab_iround((x - g->minx + 0.5) * g->cell); }
-static int fy(const struct grid *g, double y) { return g->oy + lab_iround((g->maxy - y + 0.5) * g->cell); }
-
-static void fill_cell(const struct grid *g, int x, int y, int color)
+void lab_frame_of(struct lab_frame *f, int w, int h, int scale)
 {
-    int l = sx(g, x), t = sy(g, y);
-    setfillstyle(SOLID_FILL, color);
-    if (g->cell >= 4)
-        bar(l + 1, t + 1, l + g->cell - 1, t + g->cell - 1);
-    else
-        bar(l, t, l + g->cell - 1, t + g->cell - 1);
+    if (scale < 1)
+        scale = 1;
+    f->w = w;
+    f->h = h;
+    f->scale = scale;
+    f->cw = 8 * scale;
+    f->lh = 10 * scale;
+    f->top = 18 * scale + 2; /* lab_caption's bar ends at 18 * scale */
+    f->footer_h = 12 * scale;
+    f->bottom = h - f->footer_h;
 }
 
-static void outline_cell(const struct grid *g, int x, int y, int color)
+void lab_frame_current(struct lab_frame *f)
 {
-    int l = sx(g, x), t = sy(g, y);
-    setcolor(color);
-    if (g->cell >= 6)
-        rectangle(l + 2, t + 2, l + g->cell - 2, t + g->cell - 2);
-    else
-        putpixel(l, t, color);
+    int w = getmaxx() + 1, h = getmaxy() + 1;
+    lab_frame_of(f, w, h, lab_text_scale(w, h));
 }
 
-static void draw_lines(const struct grid *g)
-{
-    if (g->cell < 5)
-        return;
-    setcolor(DARKGRAY);
-    int x0 = sx(g, g->minx - 1), x1 = sx(g, (long long)g->maxx + 2);
-    int y0 = sy(g, (long long)g->maxy + 1), y1 = sy(g, (long long)g->miny - 2);
-    for (long long x = (long long)g->minx - 1; x <= (long long)g->maxx + 2; x++)
-        line(sx(g, x), y0, sx(g, x), y1);
-    for (long long y = (long long)g->miny - 2; y <= (long long)g->maxy + 1; y++)
-        line(x0, sy(g, y), x1, sy(g, y));
-    /* Coordinates along the bottom and left, every few cells. */
-    int every = g->cell >= 24 ? 1 : g->cell >= 12 ? 2 : 5;
-    char buf[16];
-    setcolor(LIGHTGRAY);
-    settextjustify(CENTER_TEXT, TOP_TEXT);
-    for (long long x = g->minx; x <= g->maxx; x++)
-        if (x % every == 0) {
-            snprintf(buf, sizeof buf, "%lld", x);
-            outtextxy(sx(g, x) + g->cell / 2, y1 + 2, buf);
-        }
-    settextjustify(RIGHT_TEXT, CENTER_TEXT);
-    for (long long y = g->miny; y <= g->maxy; y++)
-        if (y % every == 0) {
-            snprintf(buf, sizeof buf, "%lld", y);
-            outtextxy(x0 - 2, sy(g, y) + g->cell / 2, buf);
-        }
-    settextjustify(LEFT_TEXT, TOP_TEXT);
-}
-
-static void draw_ideal(const struct grid *g, const struct lab_shape *s)
-{
-    setcolor(LIGHTCYAN);
-    if (s->kind == LAB_SHAPE_LINE) {
-        line(fx(g, s->x1), fy(g, s->y1), fx(g, s->x2), fy(g, s->y2));
-    } else if (s->kind == LAB_SHAPE_POLYGON) {
-        for (int i = 0; i < s->n; i++) {
-            int j = (i + 1) % s->n;
-            line(fx(g, s->xy[2 * i]), fy(g, s->xy[2 * i + 1]), fx(g, s->xy[2 * j]), fy(g, s->xy[2 * j + 1]));
-        }
-    } else if (s->kind == LAB_SHAPE_ELLIPSE) {
-        int n = 360;
-        int px = fx(g, s->cx + s->rx), py = fy(g, s->cy);
-        for (int i = 1; i <= n; i++) {
-            double t = 2 * M_PI * i / n;
-            int qx = fx(g, s->cx + s->rx * cos(t)), qy = fy(g, s->cy + s->ry * sin(t));
-            line(px, py, qx, qy);
-            px = qx;
-            py = qy;
-        }
-    }
-}
+/* ---- pixel sets ---- */
 
 int lab_grid_steps(const struct lab_result *r)
 {
@@ -156,151 +78,555 @@ static int has_pixel(const struct lab_result *r, int x, int y)
     return 0;
 }
 
-int lab_compare_count(const struct lab_result *a, const struct lab_result *b)
+/* Pixel i of r is the first plot of its position. */
+static int first_plot(const struct lab_result *r, int i)
+{
+    for (int j = 0; j < i; j++)
+        if (r->pixels.p[j].x == r->pixels.p[i].x && r->pixels.p[j].y == r->pixels.p[i].y)
+            return 0;
+    return 1;
+}
+
+int lab_distinct_pixels(const struct lab_result *r)
 {
     int n = 0;
-    for (int i = 0; i < a->pixels.n; i++) {
-        const struct lab_pixel *p = &a->pixels.p[i];
-        int first = 1;
-        for (int j = 0; j < i && first; j++)
-            first = !(a->pixels.p[j].x == p->x && a->pixels.p[j].y == p->y);
-        if (first && !has_pixel(b, p->x, p->y))
-            n++;
-    }
-    for (int i = 0; i < b->pixels.n; i++) {
-        const struct lab_pixel *p = &b->pixels.p[i];
-        int first = 1;
-        for (int j = 0; j < i && first; j++)
-            first = !(b->pixels.p[j].x == p->x && b->pixels.p[j].y == p->y);
-        if (first && !has_pixel(a, p->x, p->y))
-            n++;
-    }
+    for (int i = 0; i < r->pixels.n; i++)
+        n += first_plot(r, i);
     return n;
 }
 
-/* One trace line with its cells right-aligned to width[], one space apart. */
-static void align_cells(const char *text, const int *width, char *out, size_t len)
+int lab_compare_count(const struct lab_result *a, const struct lab_result *b)
 {
-    size_t w = 0;
-    out[0] = '\0';
-    for (int c = 0; c < 12 && w < len; c++) {
-        char cell[64];
-        if (!lab_trace_cell_of(text, c, cell, sizeof cell))
-            break;
-        int n = snprintf(out + w, len - w, "%s%*s", c ? " " : "", width[c], cell);
-        if (n < 0)
-            break;
-        w += (size_t)n;
+    int n = 0;
+    for (int i = 0; i < a->pixels.n; i++)
+        if (first_plot(a, i) && !has_pixel(b, a->pixels.p[i].x, a->pixels.p[i].y))
+            n++;
+    for (int i = 0; i < b->pixels.n; i++)
+        if (first_plot(b, i) && !has_pixel(a, b->pixels.p[i].x, b->pixels.p[i].y))
+            n++;
+    return n;
+}
+
+/* ---- the panel's text ---- */
+
+/* One line of text before it is placed. */
+struct text_line {
+    char text[LAB_PANEL_TEXT];
+    int color;
+    int src;    /* trace line it comes from, -1 for none */
+    int header; /* a table header (kept on top when the table scrolls) */
+};
+
+struct text_list {
+    int n, cap;
+    struct text_line *l;
+};
+
+static struct text_line *text_add(struct text_list *t, const char *s, size_t len, int color, int src)
+{
+    if (t->n == t->cap) {
+        int cap = t->cap ? 2 * t->cap : 64;
+        struct text_line *l = realloc(t->l, (size_t)cap * sizeof *l);
+        if (!l)
+            return NULL;
+        t->l = l;
+        t->cap = cap;
+    }
+    struct text_line *l = &t->l[t->n++];
+    if (len >= sizeof l->text)
+        len = sizeof l->text - 1;
+    memcpy(l->text, s, len);
+    l->text[len] = '\0';
+    l->color = color;
+    l->src = src;
+    l->header = 0;
+    return l;
+}
+
+/* Adds text wrapped at word boundaries into lines of at most cols characters
+ * (a word longer than that is broken, the only way it can fit). */
+static void text_wrap(struct text_list *t, const char *s, int cols, int color, int src)
+{
+    if (cols < 1)
+        cols = 1;
+    if (!*s) {
+        text_add(t, "", 0, color, src);
+        return;
+    }
+    while (*s) {
+        int n = (int)strlen(s);
+        if (n > cols) {
+            int cut = cols;
+            while (cut > 0 && s[cut] != ' ')
+                cut--;
+            n = cut > 0 ? cut : cols;
+        }
+        int end = n;
+        while (end > 0 && s[end - 1] == ' ')
+            end--;
+        text_add(t, s, (size_t)end, color, src);
+        s += n;
+        while (*s == ' ')
+            s++;
     }
 }
 
-/* The trace beside the grid: header of the table, then the rows ending at upto. */
-static void draw_table(const struct lab_result *r, int upto)
+struct table {
+    int ncols;
+    int width[MAX_COLS];
+    int left[MAX_COLS]; /* words: aligned left */
+};
+
+#define SEP 2 /* blanks between cells (cells may hold blanks themselves) */
+
+static int count_cells(const char *text)
 {
-    const struct lab_trace *t = &r->trace;
-    const int line_h = 10, top = GRID_T + 4, max_lines = (480 - top - 4) / line_h;
-    int y = top;
-    /* Notes first (the set-up a student writes above the table), then the
-     * last rows up to upto so the current step is always visible. */
-    int notes = 0;
-    for (int i = 0; i < t->n && notes < 6; i++)
-        if (t->lines[i].kind == LAB_NOTE) {
-            char buf[28];
-            snprintf(buf, sizeof buf, "%s", t->lines[i].text);
-            lab_label(TABLE_L, y, LIGHTGRAY, "%s", buf);
-            y += line_h;
-            notes++;
-        } else
-            break;
-    int header = -1, rows_before = 0, last_row = -1;
-    int row = 0;
-    for (int i = 0; i < t->n; i++) {
-        if (t->lines[i].kind == LAB_HEADER && row <= upto)
-            header = i;
-        if (t->lines[i].kind == LAB_ROW) {
-            if (row <= upto)
-                last_row = i;
-            row++;
+    int n = 1;
+    for (const char *s = text; *s; s++)
+        n += *s == '|';
+    return n > MAX_COLS ? MAX_COLS : n;
+}
+
+static void table_measure(const struct lab_trace *t, int header, struct table *tb)
+{
+    memset(tb, 0, sizeof *tb);
+    char cell[LAB_PANEL_TEXT];
+    for (int i = header; i < t->n && (i == header || t->lines[i].kind == LAB_ROW); i++) {
+        int n = count_cells(t->lines[i].text);
+        if (n > tb->ncols)
+            tb->ncols = n;
+        for (int c = 0; c < n; c++) {
+            lab_trace_cell_of(t->lines[i].text, c, cell, sizeof cell);
+            if ((int)strlen(cell) > tb->width[c])
+                tb->width[c] = (int)strlen(cell);
         }
     }
-    (void)rows_before;
-    if (header < 0)
-        return;
-    y += 4;
-    /* Column widths over this table, so the columns line up. */
-    int width[12] = { 0 };
-    for (int i = header; i < t->n && (i == header || t->lines[i].kind == LAB_ROW); i++)
-        for (int c = 0; c < 12; c++) {
-            char cell[64];
-            if (!lab_trace_cell_of(t->lines[i].text, c, cell, sizeof cell))
+    for (int c = 0; c < tb->ncols; c++)
+        tb->left[c] = lab_trace_text_column(t, header, c);
+}
+
+static int table_width(const struct table *tb)
+{
+    int w = 0;
+    for (int c = 0; c < tb->ncols; c++)
+        w += tb->width[c] + (c ? SEP : 0);
+    return w;
+}
+
+/* A row with its cells aligned; broken between cells into lines of at most
+ * cols characters (continuation lines indented by SEP). */
+static void table_row(struct text_list *out, const struct table *tb, const char *text, int cols,
+                      int color, int src)
+{
+    char line[LAB_PANEL_TEXT], cell[LAB_PANEL_TEXT];
+    int w = 0, n = count_cells(text);
+    for (int c = 0; c < n; c++) {
+        lab_trace_cell_of(text, c, cell, sizeof cell);
+        int cwid = tb->width[c];
+        if (w > 0 && w + SEP + cwid > cols) {
+            text_add(out, line, (size_t)w, color, src);
+            w = snprintf(line, sizeof line, "%*s", SEP, "");
+        } else if (w > 0)
+            w += snprintf(line + w, sizeof line - (size_t)w, "%*s", SEP, "");
+        if (w >= (int)sizeof line - 1)
+            break;
+        w += snprintf(line + w, sizeof line - (size_t)w, "%*s", tb->left[c] ? -cwid : cwid, cell);
+        if (w >= (int)sizeof line)
+            w = (int)sizeof line - 1;
+    }
+    while (w > 0 && line[w - 1] == ' ')
+        w--;
+    text_add(out, line, (size_t)w, color, src);
+}
+
+/* The widest table row and the longest note of the whole trace (all steps, so
+ * the layout does not jump while stepping). */
+static void trace_measure(const struct lab_trace *t, int *table_w, int *note_w)
+{
+    *table_w = *note_w = 0;
+    for (int i = 0; i < t->n; i++)
+        if (t->lines[i].kind == LAB_HEADER) {
+            struct table tb;
+            table_measure(t, i, &tb);
+            if (table_width(&tb) > *table_w)
+                *table_w = table_width(&tb);
+        } else if (t->lines[i].kind == LAB_NOTE && (int)strlen(t->lines[i].text) > *note_w)
+            *note_w = (int)strlen(t->lines[i].text);
+}
+
+/* The last line of the trace shown at step upto (all of it at the last step). */
+static int trace_limit(const struct lab_result *r, int upto, int *cur)
+{
+    const struct lab_trace *t = &r->trace;
+    int steps = lab_trace_steps(t), gs = lab_grid_steps(r);
+    if (gs > steps)
+        steps = gs;
+    *cur = -1;
+    for (int i = 0; i < t->n; i++)
+        if (t->lines[i].step == upto)
+            *cur = i;
+    if (upto >= steps - 1)
+        return t->n - 1;
+    if (*cur >= 0)
+        return *cur;
+    int i = 0;
+    while (i < t->n && t->lines[i].step <= upto)
+        i++;
+    return i - 1;
+}
+
+static void panel_text(struct text_list *out, const struct lab_result *r, int upto, int cols)
+{
+    const struct lab_trace *t = &r->trace;
+    int cur, limit = trace_limit(r, upto, &cur);
+    struct table tb = { 0 };
+    for (int i = 0; i <= limit; i++) {
+        const struct lab_line *l = &t->lines[i];
+        int now = l->step == upto && l->step >= 0;
+        if (l->kind == LAB_NOTE)
+            text_wrap(out, l->text, cols, now ? YELLOW : LIGHTGRAY, i);
+        else if (l->kind == LAB_HEADER) {
+            table_measure(t, i, &tb);
+            int first = out->n;
+            table_row(out, &tb, l->text, cols, WHITE, i);
+            for (int k = first; k < out->n; k++)
+                out->l[k].header = 1;
+        } else
+            table_row(out, &tb, l->text, cols, now ? YELLOW : LIGHTGRAY, i);
+    }
+}
+
+static void compare_text(struct text_list *out, const struct lab_module *m, const struct lab_result *r,
+                         const struct lab_module *om, const struct lab_result *other, int cols)
+{
+    char buf[LAB_PANEL_TEXT];
+    snprintf(buf, sizeof buf, "only %s", m->name);
+    text_wrap(out, buf, cols, LIGHTBLUE, -1);
+    snprintf(buf, sizeof buf, "only %s", om ? om->name : "other");
+    text_wrap(out, buf, cols, LIGHTRED, -1);
+    text_wrap(out, "both", cols, GREEN, -1);
+    text_add(out, "", 0, WHITE, -1);
+    snprintf(buf, sizeof buf, "%s: %d pixels", m->name, lab_distinct_pixels(r));
+    text_wrap(out, buf, cols, WHITE, -1);
+    snprintf(buf, sizeof buf, "%s: %d pixels", om ? om->name : "other", lab_distinct_pixels(other));
+    text_wrap(out, buf, cols, WHITE, -1);
+    snprintf(buf, sizeof buf, "%d pixels differ", lab_compare_count(r, other));
+    text_wrap(out, buf, cols, WHITE, -1);
+}
+
+/* ---- layout ---- */
+
+static void bounds(struct lab_view *v, const struct lab_result *r, const struct lab_result *o)
+{
+    v->minx = v->miny = INT_MAX;
+    v->maxx = v->maxy = INT_MIN;
+    for (int k = 0; k < 2; k++) {
+        const struct lab_result *s = k ? o : r;
+        for (int i = 0; s && i < s->pixels.n; i++) {
+            const struct lab_pixel *p = &s->pixels.p[i];
+            if (p->x < v->minx) v->minx = p->x;
+            if (p->x > v->maxx) v->maxx = p->x;
+            if (p->y < v->miny) v->miny = p->y;
+            if (p->y > v->maxy) v->maxy = p->y;
+        }
+    }
+    if (v->minx > v->maxx)
+        v->minx = v->miny = v->maxx = v->maxy = 0;
+}
+
+static int digits(long long v)
+{
+    char buf[32];
+    return snprintf(buf, sizeof buf, "%lld", v);
+}
+
+/* The first of 1, 2, 5, 10, 20, 50, ... at least need/cell cells apart. */
+static int label_step(double cell, int need)
+{
+    for (long long e = 1; e < 100000000; e *= 10)
+        for (int m = 1; m <= 5; m += m == 2 ? 3 : 1) {
+            long long s = e * m;
+            if (s * cell >= need)
+                return (int)s;
+        }
+    return 100000000;
+}
+
+void lab_view_layout(struct lab_view *v, const struct lab_frame *f, const struct lab_module *m,
+                     const struct lab_result *r, int upto, const struct lab_module *om,
+                     const struct lab_result *other)
+{
+    memset(v, 0, sizeof *v);
+    v->f = *f;
+    v->current = -1;
+    const int margin = 8 * f->scale;
+    /* Panel width: the widest table row; notes wrap, but up to 45% of the
+     * width they may make it wider; the grid keeps at least a third. */
+    int table_w = 24, note_w = 0;
+    if (!other)
+        trace_measure(&r->trace, &table_w, &note_w);
+    int soft = f->w * 45 / 100 / f->cw, hard = (f->w - f->w / 3 - 2 * margin) / f->cw;
+    int chars = table_w;
+    if (note_w > chars)
+        chars = note_w < soft ? note_w : (soft > chars ? soft : chars);
+    if (chars > hard)
+        chars = hard;
+    if (chars < 16)
+        chars = 16;
+    if (chars > LAB_PANEL_TEXT - 1)
+        chars = LAB_PANEL_TEXT - 1;
+    v->chars = chars;
+    v->panel_r = f->w - margin;
+    v->panel_l = v->panel_r - chars * f->cw;
+    v->panel_t = f->top + 4 * f->scale;
+    v->panel_b = f->bottom - 2 * f->scale;
+
+    /* The grid: the pixels' extent and one margin cell around it, as large
+     * as fits left of the panel, with room for the labels. */
+    bounds(v, r, other);
+    long long wc = (long long)v->maxx - v->minx + 3, hc = (long long)v->maxy - v->miny + 3;
+    int ylab = digits(v->miny - 1) > digits((long long)v->maxy + 1) ? digits(v->miny - 1)
+                                                                      : digits((long long)v->maxy + 1);
+    int gl = margin + (ylab + 1) * f->cw, gr = v->panel_l - 2 * f->cw;
+    int gt = v->panel_t + f->lh + f->lh / 2, gb = f->bottom - f->lh - 4 * f->scale;
+    if (gr < gl + 1)
+        gr = gl + 1;
+    double aw = gr - gl, ah = gb - gt;
+    double cell = aw / (double)wc < ah / (double)hc ? aw / (double)wc : ah / (double)hc;
+    if (cell >= 1)
+        cell = floor(cell);
+    if (cell > CELL_MAX * f->scale)
+        cell = CELL_MAX * f->scale;
+    v->cell = cell;
+    int gw = (int)floor(wc * cell), gh = (int)floor(hc * cell);
+    v->grid_l = gl + (int)((aw - gw) / 2);
+    v->grid_t = gt + (int)((ah - gh) / 2);
+    v->grid_r = v->grid_l + gw;
+    v->grid_b = v->grid_t + gh;
+    v->ox = v->grid_l + (int)floor(cell);
+    v->oy = v->grid_t + (int)floor(cell);
+    if (cell < 1) { /* the margin cell is less than a screen pixel */
+        v->ox = v->grid_l + 1;
+        v->oy = v->grid_t + 1;
+    }
+    int xlab = digits(v->minx - 1) > digits((long long)v->maxx + 1) ? digits(v->minx - 1)
+                                                                      : digits((long long)v->maxx + 1);
+    v->label_every = label_step(cell, xlab * f->cw + 4 * f->scale);
+    v->label_every_y = label_step(cell, f->lh);
+
+    /* The panel's lines. */
+    struct text_list tl = { 0 };
+    if (other)
+        compare_text(&tl, m, r, om, other, chars);
+    else
+        panel_text(&tl, r, upto, chars);
+    int cur = -1;
+    for (int i = 0; i < tl.n; i++)
+        if (tl.l[i].color == YELLOW)
+            cur = i;
+    int room = (v->panel_b - v->panel_t) / f->lh;
+    if (room > LAB_PANEL_LINES)
+        room = LAB_PANEL_LINES;
+    int s = 0, e = tl.n, sticky = -1;
+    if (tl.n > room) {
+        /* Scroll: the current line about two thirds down, its table's header on top. */
+        int c = cur >= 0 ? cur : tl.n - 1;
+        e = c + 1 + (room - 1) / 3;
+        if (e > tl.n)
+            e = tl.n;
+        s = e - room > 0 ? e - room : 0;
+        int h = -1;
+        for (int i = c; i >= 0 && h < 0; i--)
+            if (tl.l[i].header)
+                h = i;
+        if (h >= 0 && h < s) {
+            sticky = h;
+            s++;
+        }
+        if (e > s + room - (sticky >= 0))
+            e = s + room - (sticky >= 0);
+    }
+    int y = v->panel_t;
+    v->hidden_above = 0;
+    for (int i = 0; i < s; i++)
+        v->hidden_above += i != sticky;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = pass ? s : sticky; i >= 0 && i < (pass ? e : sticky + 1); i++) {
+            if (v->n >= LAB_PANEL_LINES)
                 break;
-            if ((int)strlen(cell) > width[c])
-                width[c] = (int)strlen(cell);
+            struct lab_panel_line *pl = &v->line[v->n];
+            pl->x = v->panel_l;
+            pl->y = y;
+            pl->color = tl.l[i].color;
+            snprintf(pl->text, sizeof pl->text, "%s", tl.l[i].text);
+            if (i == cur)
+                v->current = v->n;
+            v->n++;
+            y += f->lh;
+            if (pass == 0)
+                break;
         }
-    char cells[256];
-    align_cells(t->lines[header].text, width, cells, sizeof cells);
-    lab_label(TABLE_L, y, WHITE, "%.27s", cells);
-    y += line_h + 2;
-    int room = max_lines - (y - top) / line_h;
-    int first = header + 1;
-    /* Count the rows of this table up to last_row and skip the oldest. */
-    int count = 0;
-    for (int i = first; i <= last_row; i++)
-        count += t->lines[i].kind == LAB_ROW;
-    int skip = count > room ? count - room : 0;
-    for (int i = first; i <= last_row && i < t->n; i++) {
-        if (t->lines[i].kind != LAB_ROW)
-            continue;
-        if (skip > 0) {
-            skip--;
-            continue;
+    free(tl.l);
+}
+
+/* ---- drawing ---- */
+
+static int sx(const struct lab_view *v, long long x) { return v->ox + (int)floor((x - v->minx) * v->cell); }
+static int sy(const struct lab_view *v, long long y) { return v->oy + (int)floor((v->maxy - y) * v->cell); }
+/* Screen position of a real point (pixel centres at integers). */
+static int fx(const struct lab_view *v, double x) { return v->ox + lab_iround((x - v->minx + 0.5) * v->cell); }
+static int fy(const struct lab_view *v, double y) { return v->oy + lab_iround((v->maxy - y + 0.5) * v->cell); }
+static int cellpx(const struct lab_view *v) { return v->cell >= 1 ? (int)v->cell : 1; }
+
+static void fill_cell(const struct lab_view *v, int x, int y, int color)
+{
+    int l = sx(v, x), t = sy(v, y), c = cellpx(v);
+    setfillstyle(SOLID_FILL, color);
+    if (c >= 4)
+        bar(l + 1, t + 1, l + c - 1, t + c - 1);
+    else
+        bar(l, t, l + c - 1, t + c - 1);
+}
+
+static void outline_cell(const struct lab_view *v, int x, int y, int color)
+{
+    int l = sx(v, x), t = sy(v, y), c = cellpx(v);
+    setcolor(color);
+    if (c >= 6)
+        rectangle(l + 2, t + 2, l + c - 2, t + c - 2);
+    else /* too small to outline: a ring around it shows where it is */
+        rectangle(l - 2, t - 2, l + c + 1, t + c + 1);
+}
+
+static long long floor_mul(long long v, int every)
+{
+    long long q = v / every;
+    if (v % every && v < 0)
+        q--;
+    return q * every;
+}
+
+static void draw_lines(const struct lab_view *v)
+{
+    const struct lab_frame *f = &v->f;
+    long long x_lo = (long long)v->minx - 1, x_hi = (long long)v->maxx + 1;
+    long long y_lo = (long long)v->miny - 1, y_hi = (long long)v->maxy + 1;
+    setcolor(DARKGRAY);
+    if (v->cell >= 5) {
+        for (long long x = x_lo; x <= x_hi + 1; x++)
+            line(sx(v, x), v->grid_t, sx(v, x), v->grid_b);
+        for (long long y = y_lo - 1; y <= y_hi; y++)
+            line(v->grid_l, sy(v, y), v->grid_r, sy(v, y));
+    } else
+        rectangle(v->grid_l, v->grid_t, v->grid_r, v->grid_b);
+    /* Coordinates along the bottom and left, every label_every cells,
+     * margin cells included; ticks when the cells are too small to see. */
+    char buf[32];
+    int e = v->label_every, ey = v->label_every_y, half = cellpx(v) / 2;
+    setcolor(LIGHTGRAY);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f->scale);
+    settextjustify(CENTER_TEXT, TOP_TEXT);
+    for (long long x = floor_mul(x_hi, e); x >= x_lo; x -= e) {
+        snprintf(buf, sizeof buf, "%lld", x);
+        int px = sx(v, x) + half;
+        outtextxy(px, v->grid_b + 3 * f->scale, buf);
+        if (v->cell < 5)
+            line(px, v->grid_b, px, v->grid_b + 2 * f->scale);
+    }
+    settextjustify(RIGHT_TEXT, CENTER_TEXT);
+    for (long long y = floor_mul(y_hi, ey); y >= y_lo; y -= ey) {
+        snprintf(buf, sizeof buf, "%lld", y);
+        int py = sy(v, y) + half;
+        outtextxy(v->grid_l - 3 * f->scale, py, buf);
+        if (v->cell < 5)
+            line(v->grid_l - 2 * f->scale, py, v->grid_l, py);
+    }
+    settextjustify(LEFT_TEXT, TOP_TEXT);
+}
+
+static void draw_ideal(const struct lab_view *v, const struct lab_shape *s)
+{
+    setcolor(LIGHTCYAN);
+    if (s->kind == LAB_SHAPE_LINE) {
+        line(fx(v, s->x1), fy(v, s->y1), fx(v, s->x2), fy(v, s->y2));
+    } else if (s->kind == LAB_SHAPE_POLYGON) {
+        for (int i = 0; i < s->n; i++) {
+            int j = (i + 1) % s->n;
+            line(fx(v, s->xy[2 * i]), fy(v, s->xy[2 * i + 1]), fx(v, s->xy[2 * j]), fy(v, s->xy[2 * j + 1]));
         }
-        align_cells(t->lines[i].text, width, cells, sizeof cells);
-        lab_label(TABLE_L, y, i == last_row ? YELLOW : LIGHTGRAY, "%.27s", cells);
-        y += line_h;
+    } else if (s->kind == LAB_SHAPE_ELLIPSE) {
+        int n = 360;
+        int px = fx(v, s->cx + s->rx), py = fy(v, s->cy);
+        for (int i = 1; i <= n; i++) {
+            double t = 2 * M_PI * i / n;
+            int qx = fx(v, s->cx + s->rx * cos(t)), qy = fy(v, s->cy + s->ry * sin(t));
+            line(px, py, qx, qy);
+            px = qx;
+            py = qy;
+        }
+    }
+}
+
+static void draw_panel(const struct lab_view *v)
+{
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, v->f.scale);
+    settextjustify(LEFT_TEXT, TOP_TEXT);
+    for (int i = 0; i < v->n; i++)
+        lab_label(v->line[i].x, v->line[i].y, v->line[i].color, "%s", v->line[i].text);
+    if (v->hidden_above > 0) { /* an arrow: there is more above */
+        int x = v->panel_l - v->f.cw, y = v->panel_t;
+        setcolor(DARKGRAY);
+        line(x, y, x, y + v->f.lh);
+        line(x - 2 * v->f.scale, y + 2 * v->f.scale, x, y);
+        line(x + 2 * v->f.scale, y + 2 * v->f.scale, x, y);
     }
 }
 
 void lab_grid_draw(const struct lab_module *m, const struct lab_result *r, int upto,
                    const struct lab_module *om, const struct lab_result *other)
 {
-    struct grid g;
-    grid_fit(&g, r, other);
+    struct lab_frame f;
+    lab_frame_current(&f);
+    struct lab_view *v = malloc(sizeof *v);
+    if (!v)
+        return;
+    lab_view_layout(v, &f, m, r, upto, om, other);
     lab_caption(m);
-    draw_lines(&g);
+    draw_lines(v);
     if (other) {
         for (int i = 0; i < other->pixels.n; i++) {
             const struct lab_pixel *p = &other->pixels.p[i];
             if (!has_pixel(r, p->x, p->y))
-                fill_cell(&g, p->x, p->y, LIGHTRED);
+                fill_cell(v, p->x, p->y, LIGHTRED);
         }
         for (int i = 0; i < r->pixels.n; i++) {
             const struct lab_pixel *p = &r->pixels.p[i];
-            fill_cell(&g, p->x, p->y, has_pixel(other, p->x, p->y) ? GREEN : LIGHTBLUE);
+            fill_cell(v, p->x, p->y, has_pixel(other, p->x, p->y) ? GREEN : LIGHTBLUE);
         }
-        draw_ideal(&g, &r->ideal);
-        int y = GRID_T + 4;
-        lab_label(TABLE_L, y, LIGHTBLUE, "only %s", m->name);
-        lab_label(TABLE_L, y + 12, LIGHTRED, "only %s", om ? om->name : "other");
-        lab_label(TABLE_L, y + 24, GREEN, "both");
-        lab_label(TABLE_L, y + 40, WHITE, "%d pixels differ", lab_compare_count(r, other));
-        return;
+        draw_ideal(v, &r->ideal);
+    } else {
+        for (int i = 0; i < r->pixels.n; i++) {
+            const struct lab_pixel *p = &r->pixels.p[i];
+            if (p->step < upto)
+                fill_cell(v, p->x, p->y, p->color);
+        }
+        for (int i = 0; i < r->pixels.n; i++) {
+            const struct lab_pixel *p = &r->pixels.p[i];
+            if (p->step == upto)
+                fill_cell(v, p->x, p->y, LIGHTRED);
+        }
+        draw_ideal(v, &r->ideal);
+        for (int i = 0; i < r->pixels.n; i++)
+            if (r->pixels.p[i].step == upto)
+                outline_cell(v, r->pixels.p[i].x, r->pixels.p[i].y, WHITE);
     }
-    for (int i = 0; i < r->pixels.n; i++) {
-        const struct lab_pixel *p = &r->pixels.p[i];
-        if (p->step < upto)
-            fill_cell(&g, p->x, p->y, p->color);
+    if (v->cell < 1) { /* say that one screen pixel shows several of the shape's */
+        settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
+        lab_label(v->grid_l, v->grid_t - f.lh, LIGHTGRAY, "zoomed out 1:%.2f", 1 / v->cell);
     }
-    for (int i = 0; i < r->pixels.n; i++) {
-        const struct lab_pixel *p = &r->pixels.p[i];
-        if (p->step == upto)
-            fill_cell(&g, p->x, p->y, LIGHTRED);
-    }
-    draw_ideal(&g, &r->ideal);
-    for (int i = 0; i < r->pixels.n; i++)
-        if (r->pixels.p[i].step == upto)
-            outline_cell(&g, r->pixels.p[i].x, r->pixels.p[i].y, WHITE);
-    draw_table(r, upto);
+    draw_panel(v);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
+    free(v);
 }
 
 void lab_draw_raster(const struct lab_args *a, const struct lab_result *r)

@@ -374,8 +374,18 @@ int cmd_compare(int argc, char **argv)
                 mb->name);
         rc = EXIT_USAGE;
     } else {
-        printf("%s: %d pixels, %s: %d pixels, %d differ\n", ma->name, ra.pixels.n, mb->name,
-               rb.pixels.n, lab_compare_count(&ra, &rb));
+        /* Distinct pixels: the symmetric copies of an octant's end points are
+         * plotted twice, which a count of plot calls would include. */
+        const struct lab_result *rs[2] = { &ra, &rb };
+        const struct lab_module *ms[2] = { ma, mb };
+        for (int k = 0; k < 2; k++) {
+            int d = lab_distinct_pixels(rs[k]);
+            printf("%s: %d pixels", ms[k]->name, d);
+            if (d != rs[k]->pixels.n)
+                printf(" (%d plot calls)", rs[k]->pixels.n);
+            fputs(", ", stdout);
+        }
+        printf("%d differ\n", lab_compare_count(&ra, &rb));
         if (o.out) {
             if (render_compare_png(&a, &ra, &b, &rb, o.out) < 0)
                 rc = 1;

@@ -365,6 +365,10 @@ void lab_view_layout(struct lab_view *v, const struct lab_frame *f, const struct
     int table_w = 24, note_w = 0;
     if (!other)
         trace_measure(&r->trace, &table_w, &note_w);
+    else { /* the legend: "NAME: 1234 pixels" */
+        int a = (int)strlen(m->name), b = om ? (int)strlen(om->name) : 5;
+        table_w = (a > b ? a : b) + 14;
+    }
     int soft = f->w * 45 / 100 / f->cw, hard = (f->w - f->w / 3 - 2 * margin) / f->cw;
     int chars = table_w;
     if (note_w > chars)

@@ -53,6 +53,8 @@ fi
 check "run --out --step" 0 "$B" run midpoint-circle --out "$T/s.png" --step 2
 check "compare" 0 "$B" compare dda-line --x1 0 --y1 0 --x2 9 --y2 4 --out "$T/c.png"
 has "compare" "$T/out" "differ"
+check "compare counts pixels once" 0 "$B" compare polar-circle --r 10 --out "$T/pc.png"
+has "compare counts pixels once" "$T/out" "polar-circle: 56 pixels (72 plot calls), midpoint-circle: 56 pixels (64 plot calls), 0 differ"
 check "gallery" 0 "$B" gallery "$T/gallery"
 n=$(ls "$T/gallery" | wc -l)
 if [ "$n" -lt 19 ]; then echo "FAIL: gallery has $n files"; fail=1; fi

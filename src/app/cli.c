@@ -18,7 +18,8 @@ void usage(FILE *f)
           "  run NAME [--PARAM VALUE ...] [--trace] [--out FILE.png] [--step K]\n"
           "                          one experiment: --trace prints the step table,\n"
           "                          --out renders the scene to a PNG (no display needed),\n"
-          "                          neither: the interactive view on the display\n"
+          "                          neither: the interactive view on the display;\n"
+          "                          --step K: the scene at step K (0 is the first)\n"
           "  run NAME --help         the experiment's aim, method, parameters, questions\n"
           "  compare A B [--PARAM VALUE ...] [--out FILE.png]\n"
           "                          two raster algorithms on one grid, differences marked\n"
@@ -120,7 +121,11 @@ void module_help(const struct lab_module *m, FILE *f)
         fprintf(f, "The manual's program reads: %s (bgilab check %s PROGRAM feeds it so)\n", order,
                 m->name);
     }
-    fputs("Options: --trace (print the step table), --out FILE.png, --step K (grid view at step K)\n", f);
+    fputs("Options: --trace (print the step table), --out FILE.png", f);
+    if (m->draw_step || m->draw == lab_draw_raster)
+        fprintf(f, ", --step K (the scene at step K: %s)\n", m->draw_step ? "see the step table" : "one trace row per step");
+    else
+        fputs("\n  (nothing to step: the scene is one picture, --step is refused)\n", f);
 }
 
 int cmd_help(int argc, char **argv)
@@ -277,11 +282,23 @@ int cmd_run(int argc, char **argv)
         lab_result_free(&r);
         return EXIT_USAGE;
     }
-    int rc = 0;
+    int rc = 0, steps = lab_steps(m, &r);
+    if (o.step >= 0 && steps == 0) {
+        fprintf(stderr, "bgilab %s: this experiment has nothing to step (its scene is one picture); "
+                        "leave out --step\n", m->name);
+        lab_result_free(&r);
+        return EXIT_USAGE;
+    }
+    if (o.step >= steps) {
+        fprintf(stderr, "bgilab %s: --step %d: these parameters give steps 0..%d\n", m->name, o.step,
+                steps - 1);
+        lab_result_free(&r);
+        return EXIT_USAGE;
+    }
     if (o.trace)
         lab_trace_print(&r.trace, stdout);
     if (o.out) {
-        if (o.step >= 0 && r.pixels.n > 0) {
+        if (o.step >= 0) {
             use_memory_backend();
             int gd = DETECT, gm = 0;
             initgraph(&gd, &gm, "");
@@ -289,7 +306,10 @@ int cmd_run(int argc, char **argv)
                 fprintf(stderr, "bgilab: cannot open the memory backend\n");
                 rc = 1;
             } else {
-                lab_grid_draw(m, &r, o.step, NULL, NULL);
+                if (r.pixels.n > 0)
+                    lab_grid_draw(m, &r, o.step, NULL, NULL);
+                else
+                    m->draw_step(&a, &r, o.step);
                 if (bgi_snapshot(o.out) < 0) {
                     fprintf(stderr, "bgilab: cannot write %s\n", o.out);
                     rc = 1;
@@ -301,8 +321,10 @@ int cmd_run(int argc, char **argv)
         if (rc == 0)
             printf("wrote %s\n", o.out);
     }
-    if (!o.trace && !o.out)
+    if (!o.trace && !o.out) {
+        play_first_step = o.step;
         rc = play_module(&a, &r, 1);
+    }
     lab_result_free(&r);
     return rc;
 }

@@ -12,6 +12,7 @@
 unsigned play_idle_ms;
 const char *play_snapshot_dir;
 int play_timed_out;
+int play_first_step = -1;
 
 /* The test hook: the screen as the user sees it while a key is awaited. */
 static void snapshot_before_key(void)
@@ -70,15 +71,21 @@ static void footer(const char *text)
     settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
 }
 
-/* The grid view: Right/Space step forward, Left back, Home/End, p plays. */
+/* The stepping view (the grid, or a module's draw_step): Right/Space step
+ * forward, Left back, Home/End, p plays. */
 static int step_grid(const struct lab_args *a, const struct lab_result *r)
 {
-    int n = lab_grid_steps(r);
+    int n = lab_steps(a->module, r);
     int k = n - 1, playing = 0;
+    if (play_first_step >= 0 && play_first_step < n)
+        k = play_first_step;
     for (;;) {
         graphdefaults();
         cleardevice();
-        lab_grid_draw(a->module, r, k, NULL, NULL);
+        if (r->pixels.n > 0)
+            lab_grid_draw(a->module, r, k, NULL, NULL);
+        else
+            a->module->draw_step(a, r, k);
         char buf[128];
         snprintf(buf, sizeof buf, "step %d/%d  <- -> step  Home End  P play  H help  Esc back", k,
                  n - 1);
@@ -145,7 +152,7 @@ int play_module(const struct lab_args *a, const struct lab_result *r, int standa
     if (standalone && open_display() < 0)
         return 1;
     int rc = 0;
-    if (r->pixels.n > 0)
+    if (lab_steps(a->module, r) > 0)
         rc = step_grid(a, r);
     else if (a->module->play)
         a->module->play(a, r);

@@ -23,6 +23,8 @@ extern int play_timed_out;
  * writes the visible page to DIR/0000.ppm, DIR/0001.ppm, ... */
 extern const char *play_snapshot_dir;
 
+/* The step the stepping views open at (-1: the last; bgilab run --step K). */
+extern int play_first_step;
 /* play_module - the interactive view of a computed module until Esc (or
  * idle timeout). standalone: opens and closes graphics itself. */
 int play_module(const struct lab_args *a, const struct lab_result *r, int standalone);

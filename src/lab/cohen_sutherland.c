@@ -15,6 +15,7 @@
 #include <stdlib.h>
 
 #include "clip.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     LAB_WINDOW_PARAMS("100", "100", "300", "250"),
@@ -80,6 +81,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     c->y2 = lab_real(a, "y2");
     double x1 = c->x1, y1 = c->y1, x2 = c->x2, y2 = c->y2;
     struct lab_trace *t = &r->trace;
+    lab_trace_set_step(t, -1); /* then one step per iteration */
     lab_trace_note(t, "window x %g..%g, y %g..%g; outcode bits TBRL (top bottom right left)", c->xmin,
                    c->xmax, c->ymin, c->ymax);
     lab_trace_header(t, "iter|P1|code1|P2|code2|decision");
@@ -88,6 +90,9 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         char p1[48], p2[48];
         snprintf(p1, sizeof p1, "(%.2f,%.2f)", x1, y1);
         snprintf(p2, sizeof p2, "(%.2f,%.2f)", x2, y2);
+        struct lab_clip_iter *it = &c->it[c->niter++];
+        *it = (struct lab_clip_iter){ x1, y1, x2, y2, code1, code2, 0, 0, 0, -1, 0, 0, 0 };
+        lab_trace_set_step(t, iter - 1);
         if ((code1 | code2) == 0) {
             lab_trace_row(t, "%d|%s|%s|%s|%s|OR = 0000: accept", iter, p1, bits(code1), p2, bits(code2));
             c->accepted = 1;
@@ -102,6 +107,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         int out = code1 ? code1 : code2;
         double x, y;
         const char *edge;
+        it->edge = out & TOP ? 3 : out & BOTTOM ? 2 : out & RIGHT ? 1 : 0;
         if (out & TOP) {
             edge = "top";
             x = x1 + (x2 - x1) * (c->ymax - y1) / (y2 - y1);
@@ -121,6 +127,9 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         }
         lab_trace_row(t, "%d|%s|%s|%s|%s|%s outside: meets %s at (%.2f,%.2f)", iter, p1, bits(code1), p2,
                       bits(code2), out == code1 ? "P1" : "P2", edge, x, y);
+        it->moved = out == code1 ? 1 : 2;
+        it->ix = x;
+        it->iy = y;
         if (out == code1) {
             x1 = x;
             y1 = y;
@@ -149,43 +158,108 @@ void lab_draw_window(double xmin, double ymin, double xmax, double ymax, int ox,
     setlinestyle(DOTTED_LINE, 0, NORM_WIDTH);
     line(0, lab_sy(oy, ymin), getmaxx(), lab_sy(oy, ymin));
     line(0, lab_sy(oy, ymax), getmaxx(), lab_sy(oy, ymax));
-    line(lab_sx(ox, xmin), 20, lab_sx(ox, xmin), getmaxy() - 40);
-    line(lab_sx(ox, xmax), 20, lab_sx(ox, xmax), getmaxy() - 40);
+    line(lab_sx(ox, xmin), 20, lab_sx(ox, xmin), getmaxy());
+    line(lab_sx(ox, xmax), 20, lab_sx(ox, xmax), getmaxy());
     setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
     setcolor(WHITE);
     rectangle(lab_sx(ox, xmin), lab_sy(oy, ymax), lab_sx(ox, xmax), lab_sy(oy, ymin));
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+void lab_draw_window_edge(double xmin, double ymin, double xmax, double ymax, int ox, int oy, int e,
+                          int color)
+{
+    double x1 = e == 1 ? xmax : xmin, x2 = e == 0 ? xmin : xmax;
+    double y1 = e == 3 ? ymax : ymin, y2 = e == 2 ? ymin : ymax;
+    setcolor(color);
+    setlinestyle(SOLID_LINE, 0, THICK_WIDTH);
+    line(lab_sx(ox, x1), lab_sy(oy, y1), lab_sx(ox, x2), lab_sy(oy, y2));
+    setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
+}
+
+void lab_clip_scene(const struct lab_module *m, const struct lab_result *r, int k, const char *legend,
+                    double xmin, double ymin, double xmax, double ymax, int *ox, int *oy)
+{
+    int l, t, rt, b;
+    lab_caption(m);
+    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+    /* Room for the region codes around the window and the end point labels. */
+    double mx = 50 + (xmax - xmin) * 0.05, my = 30 + (ymax - ymin) * 0.05;
+    struct lab_frame f;
+    lab_frame_current(&f);
+    double z = lab_scene_fit(xmin - mx, ymin - my, xmax + mx, ymax + my, l, t, rt, b, f.scale, ox, oy);
+    lab_scene_zoomed(z, l, t - f.lh);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale); /* the scene's labels */
+}
+
+/* Do two labels (top left corners, 8 pixels high) overlap? */
+static int overlap(int ax, int ay, int aw, int bx, int by, int bw, int u)
+{
+    return ax < bx + bw && bx < ax + aw && ay < by + 10 * u && by < ay + 10 * u;
+}
+
+/* Step k: iteration k + 1, its end points with their outcodes in yellow,
+ * the edge it clips against and the intersection; the last step adds the
+ * visible part. */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct lab_clip_line *c = r->data;
-    /* Scene origin: world (0,0) at screen (80, 440), y up. */
-    const int ox = 80, oy = 440;
-    lab_caption(a->module);
+    if (k >= c->niter)
+        k = c->niter - 1;
+    const struct lab_clip_iter *it = &c->it[k];
+    static const char legend[] = "dashed: the line; white: the segment now; yellow: this step";
+    double bx[4] = { c->xmin, c->ymin, c->xmax, c->ymax };
+    const double px[4] = { c->x1, c->y1, c->x2, c->y2 };
+    for (int i = 0; i < 4; i += 2)
+        for (int e = 0; e < 2; e++) {
+            if (px[i + e] < bx[e]) bx[e] = px[i + e];
+            if (px[i + e] > bx[2 + e]) bx[2 + e] = px[i + e];
+        }
+    int ox, oy;
+    lab_clip_scene(a->module, r, k, legend, bx[0], bx[1], bx[2], bx[3], &ox, &oy);
     lab_draw_window(c->xmin, c->ymin, c->xmax, c->ymax, ox, oy);
+    /* The end point labels first, so the region codes can keep clear of them. */
+    struct lab_frame f;
+    lab_frame_current(&f);
+    const int u = f.scale;
+    int lx[2] = { lab_sx(ox, it->x1) + 6 * u, lab_sx(ox, it->x2) + 6 * u };
+    int ly[2] = { lab_sy(oy, it->y1) + 4 * u, lab_sy(oy, it->y2) - 12 * u };
     static const int codes[3][3] = { { 9, 8, 10 }, { 1, 0, 2 }, { 5, 4, 6 } };
     double cxs[3] = { c->xmin - 40, (c->xmin + c->xmax) / 2 - 12, c->xmax + 10 };
     double cys[3] = { c->ymax + 20, (c->ymin + c->ymax) / 2, c->ymin - 20 };
     for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            lab_label(lab_sx(ox, cxs[j]), lab_sy(oy, cys[i]), DARKGRAY, "%s", bits(codes[i][j]));
+        for (int j = 0; j < 3; j++) {
+            int x = lab_sx(ox, cxs[j]), y = lab_sy(oy, cys[i]);
+            for (int tries = 0; tries < 4; tries++)
+                if (overlap(x, y, 32 * u, lx[0], ly[0], 56 * u, u) || overlap(x, y, 32 * u, lx[1], ly[1], 56 * u, u))
+                    y += (i == 2 ? 12 : -12) * u; /* away from the window */
+            lab_label(x, y, DARKGRAY, "%s", bits(codes[i][j]));
+        }
     setcolor(LIGHTRED);
     setlinestyle(DASHED_LINE, 0, NORM_WIDTH);
     line(lab_sx(ox, c->x1), lab_sy(oy, c->y1), lab_sx(ox, c->x2), lab_sy(oy, c->y2));
     setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
-    if (c->accepted) {
+    setcolor(WHITE);
+    line(lab_sx(ox, it->x1), lab_sy(oy, it->y1), lab_sx(ox, it->x2), lab_sy(oy, it->y2));
+    if (it->moved) {
+        lab_draw_window_edge(c->xmin, c->ymin, c->xmax, c->ymax, ox, oy, it->edge, YELLOW);
+        setcolor(YELLOW);
+        circle(lab_sx(ox, it->ix), lab_sy(oy, it->iy), 4 * u);
+    }
+    if (k == c->niter - 1 && c->accepted) {
         setcolor(YELLOW);
         setlinestyle(SOLID_LINE, 0, THICK_WIDTH);
         line(lab_sx(ox, c->cx1), lab_sy(oy, c->cy1), lab_sx(ox, c->cx2), lab_sy(oy, c->cy2));
         setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
     }
-    lab_label(lab_sx(ox, c->x1) + 4, lab_sy(oy, c->y1), LIGHTRED, "P1 %s", bits(outcode(c, c->x1, c->y1)));
-    lab_label(lab_sx(ox, c->x2) + 4, lab_sy(oy, c->y2), LIGHTRED, "P2 %s", bits(outcode(c, c->x2, c->y2)));
-    if (c->accepted)
-        lab_label(8, 450, WHITE, "visible: (%.2f,%.2f) to (%.2f,%.2f)", c->cx1, c->cy1, c->cx2, c->cy2);
-    else
-        lab_label(8, 450, WHITE, "rejected: entirely outside");
-    lab_label(8, 462, LIGHTGRAY, "dashed: the line; yellow: what is left after clipping");
+    lab_label(lx[0], ly[0], it->moved == 1 ? YELLOW : LIGHTRED, "P1 %s", bits(it->code1));
+    lab_label(lx[1], ly[1], it->moved == 2 ? YELLOW : LIGHTRED, "P2 %s", bits(it->code2));
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    const struct lab_clip_line *c = r->data;
+    draw_step(a, r, c->niter - 1);
 }
 
 static const struct lab_qa pre[] = {
@@ -222,4 +296,5 @@ const struct lab_module lab_module_cohen_sutherland = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
 };

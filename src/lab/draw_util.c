@@ -4,8 +4,13 @@
 #include "lab.h"
 #include "views.h"
 
+/* The zoom of the scene being drawn (lab_scene_fit); every scene starts
+ * with lab_caption, which resets it to 1. */
+static double scene_zoom = 1;
+
 void lab_caption(const struct lab_module *m)
 {
+    scene_zoom = 1;
     char buf[160];
     snprintf(buf, sizeof buf, "Experiment %s: %s", m->number, m->title);
     /* The text scale of the views (lab_text_scale), so the bar is as high as
@@ -46,12 +51,31 @@ void lab_axes(int ox, int oy)
 
 int lab_sx(int ox, double x)
 {
-    return lab_iround(ox + x);
+    return lab_iround(ox + scene_zoom * x);
 }
 
 int lab_sy(int oy, double y)
 {
-    return lab_iround(oy - y);
+    return lab_iround(oy - scene_zoom * y);
+}
+
+double lab_scene_fit(double xmin, double ymin, double xmax, double ymax, int l, int t, int r, int b,
+                     double max_zoom, int *ox, int *oy)
+{
+    double w = xmax - xmin, h = ymax - ymin;
+    if (!(w > 0))
+        w = 1;
+    if (!(h > 0))
+        h = 1;
+    double z = (r - l) / w < (b - t) / h ? (r - l) / w : (b - t) / h;
+    if (z > max_zoom)
+        z = max_zoom;
+    if (z < 1e-3)
+        z = 1e-3;
+    scene_zoom = z;
+    *ox = lab_iround((l + r) / 2.0 - z * (xmin + xmax) / 2);
+    *oy = lab_iround((t + b) / 2.0 + z * (ymin + ymax) / 2);
+    return z;
 }
 
 void lab_poly(int ox, int oy, int n, const double *xy, int color)

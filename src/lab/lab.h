@@ -213,7 +213,16 @@ struct lab_module {
      * may use getch()/kbhit()/delay(); returns when the user presses Esc.
      * NULL: draw() and wait for a key. */
     void (*play)(const struct lab_args *a, const struct lab_result *r);
+    /* draw_step - optional, for modules that are not raster algorithms: the
+     * scene at step k (0 .. lab_steps() - 1; the last one is draw()'s scene),
+     * the trace lines of step k (lab_trace_set_step) highlighted. A raster
+     * module steps through its pixels in the grid view instead; a module
+     * with neither has nothing to step, and `--step` says so. */
+    void (*draw_step)(const struct lab_args *a, const struct lab_result *r, int k);
 };
+
+/* lab_steps - how many steps m's result r can be shown at (0: nothing to step). */
+int lab_steps(const struct lab_module *m, const struct lab_result *r);
 
 /* ---- registry (src/lab/registry.def) ---- */
 int lab_module_count(void);
@@ -237,6 +246,12 @@ void lab_label(int x, int y, int color, const char *fmt, ...)
 void lab_axes(int ox, int oy);
 int lab_sx(int ox, double x);
 int lab_sy(int oy, double y);
+/* lab_scene_fit - the zoom and origin that fit the world box xmin..xmax,
+ * ymin..ymax (y up) into the screen rectangle l..r, t..b, centred, zoomed in
+ * at most max_zoom; lab_sx/lab_sy use that zoom until the next lab_caption.
+ * Returns the zoom (< 1: zoomed out, which the scene says). */
+double lab_scene_fit(double xmin, double ymin, double xmax, double ymax, int l, int t, int r, int b,
+                     double max_zoom, int *ox, int *oy);
 /* lab_poly - closed outline through n points xy (math coordinates) in colour. */
 void lab_poly(int ox, int oy, int n, const double *xy, int color);
 /* lab_iround - nearest integer, halves away from zero, saturated to int range. */

@@ -16,6 +16,7 @@
 #include <stdlib.h>
 
 #include "clip.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     LAB_WINDOW_PARAMS("100", "100", "300", "250"),
@@ -42,9 +43,13 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     double u1 = 0, u2 = 1;
     int visible = 1;
     struct lab_trace *t = &r->trace;
+    lab_trace_set_step(t, -1); /* then one step per window edge */
     lab_trace_note(t, "dx = %g, dy = %g; start with u1 = 0, u2 = 1", dx, dy);
     lab_trace_header(t, "k|edge|p|q|u = q/p|effect|u1|u2");
     for (int k = 0; k < 4; k++) {
+        struct lab_clip_iter *it = &c->it[c->niter++];
+        *it = (struct lab_clip_iter){ .edge = k, .u = -1, .u1 = u1, .u2 = u2 };
+        lab_trace_set_step(t, k);
         if (p[k] == 0) {
             if (q[k] < 0) {
                 lab_trace_row(t, "%d|%s|0|%g|-|parallel, outside: reject|%.4f|%.4f", k + 1, edge[k], q[k], u1, u2);
@@ -66,6 +71,9 @@ static int compute(const struct lab_args *a, struct lab_result *r)
                 u2 = u;
         }
         lab_trace_row(t, "%d|%s|%g|%g|%.4f|%s|%.4f|%.4f", k + 1, edge[k], p[k], q[k], u, effect, u1, u2);
+        it->u = u;
+        it->u1 = u1;
+        it->u2 = u2;
     }
     if (visible && u1 > u2) {
         lab_trace_note(t, "u1 = %.4f > u2 = %.4f: the line is outside the window", u1, u2);
@@ -86,29 +94,58 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     return 0;
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+/* Step k: window edge k + 1 in yellow, where the line crosses it (u = q/p),
+ * and the part u1..u2 still possible after it; the last step adds the result. */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct lab_clip_line *c = r->data;
-    const int ox = 80, oy = 440;
-    lab_caption(a->module);
+    if (k >= c->niter)
+        k = c->niter - 1;
+    const struct lab_clip_iter *it = &c->it[k];
+    static const char legend[] = "P(u) = P1 + u (P2 - P1); visible for u1 <= u <= u2";
+    double box[4] = { c->xmin, c->ymin, c->xmax, c->ymax };
+    const double ends[4] = { c->x1, c->y1, c->x2, c->y2 };
+    for (int i = 0; i < 4; i += 2)
+        for (int e = 0; e < 2; e++) {
+            if (ends[i + e] < box[e]) box[e] = ends[i + e];
+            if (ends[i + e] > box[2 + e]) box[2 + e] = ends[i + e];
+        }
+    int ox, oy;
+    lab_clip_scene(a->module, r, k, legend, box[0], box[1], box[2], box[3], &ox, &oy);
+    double dx = c->x2 - c->x1, dy = c->y2 - c->y1;
+    struct lab_frame f;
+    lab_frame_current(&f);
+    const int u = f.scale;
     lab_draw_window(c->xmin, c->ymin, c->xmax, c->ymax, ox, oy);
+    lab_draw_window_edge(c->xmin, c->ymin, c->xmax, c->ymax, ox, oy, it->edge, YELLOW);
     setcolor(LIGHTRED);
     setlinestyle(DASHED_LINE, 0, NORM_WIDTH);
     line(lab_sx(ox, c->x1), lab_sy(oy, c->y1), lab_sx(ox, c->x2), lab_sy(oy, c->y2));
     setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
-    lab_label(lab_sx(ox, c->x1) + 4, lab_sy(oy, c->y1) + 4, LIGHTRED, "u=0");
-    lab_label(lab_sx(ox, c->x2) + 4, lab_sy(oy, c->y2) + 4, LIGHTRED, "u=1");
-    if (c->accepted) {
-        setcolor(LIGHTCYAN);
+    lab_label(lab_sx(ox, c->x1) + 4 * u, lab_sy(oy, c->y1) + 4 * u, LIGHTRED, "u=0");
+    lab_label(lab_sx(ox, c->x2) + 4 * u, lab_sy(oy, c->y2) + 4 * u, LIGHTRED, "u=1");
+    int last = k == c->niter - 1;
+    if (it->u1 <= it->u2 && !(last && !c->accepted)) {
+        int ax = lab_sx(ox, c->x1 + it->u1 * dx), ay = lab_sy(oy, c->y1 + it->u1 * dy);
+        int bx = lab_sx(ox, c->x1 + it->u2 * dx), by = lab_sy(oy, c->y1 + it->u2 * dy);
+        setcolor(last ? LIGHTCYAN : WHITE);
         setlinestyle(SOLID_LINE, 0, THICK_WIDTH);
-        line(lab_sx(ox, c->cx1), lab_sy(oy, c->cy1), lab_sx(ox, c->cx2), lab_sy(oy, c->cy2));
+        line(ax, ay, bx, by);
         setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
-        lab_label(lab_sx(ox, c->cx1) - 60, lab_sy(oy, c->cy1) - 12, LIGHTCYAN, "u1=%.3f", c->u1);
-        lab_label(lab_sx(ox, c->cx2) + 4, lab_sy(oy, c->cy2) - 12, LIGHTCYAN, "u2=%.3f", c->u2);
-        lab_label(8, 450, WHITE, "visible: (%.2f,%.2f) to (%.2f,%.2f)", c->cx1, c->cy1, c->cx2, c->cy2);
-    } else
-        lab_label(8, 450, WHITE, "rejected (u1 = %.3f, u2 = %.3f)", c->u1, c->u2);
-    lab_label(8, 462, LIGHTGRAY, "P(u) = P1 + u (P2 - P1); visible for u1 <= u <= u2");
+        lab_label(ax - 76 * u, ay - 12 * u, LIGHTCYAN, "u1=%.4f", it->u1);
+        lab_label(bx + 4 * u, by - 12 * u, LIGHTCYAN, "u2=%.4f", it->u2);
+    }
+    if (it->u >= 0 && it->u <= 1) {
+        setcolor(YELLOW);
+        circle(lab_sx(ox, c->x1 + it->u * dx), lab_sy(oy, c->y1 + it->u * dy), 4 * u);
+    }
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    const struct lab_clip_line *c = r->data;
+    draw_step(a, r, c->niter - 1);
 }
 
 static const struct lab_qa pre[] = {
@@ -144,5 +181,6 @@ const struct lab_module lab_module_liang_barsky = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
     .compare_with = "cohen-sutherland",
 };

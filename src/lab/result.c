@@ -67,3 +67,14 @@ int lab_iround(double v)
         return INT_MIN;
     return (int)(v < 0 ? -floor(-v + 0.5) : floor(v + 0.5));
 }
+
+int lab_steps(const struct lab_module *m, const struct lab_result *r)
+{
+    int n = 0;
+    for (int i = 0; i < r->pixels.n; i++)
+        if (r->pixels.p[i].step + 1 > n)
+            n = r->pixels.p[i].step + 1;
+    if (n > 0 || !m->draw_step)
+        return n;
+    return lab_trace_steps(&r->trace);
+}

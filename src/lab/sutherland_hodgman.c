@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "clip.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     LAB_WINDOW_PARAMS("100", "100", "300", "250"),
@@ -66,6 +67,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     memcpy(cur, c->in, sizeof(double) * 2 * (size_t)n);
     struct lab_trace *t = &r->trace;
     for (int e = 0; e < 4; e++) {
+        lab_trace_set_step(t, e); /* one step per window edge */
         lab_trace_note(t, "clip against the %s edge (%s = %g): %d vertices in", edge[e],
                        e < 2 ? "x" : "y", e == 0 ? c->xmin : e == 1 ? c->xmax : e == 2 ? c->ymin : c->ymax, n);
         lab_trace_header(t, "edge|S|P|case|output");
@@ -94,6 +96,8 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         }
         n = m;
         memcpy(cur, next, sizeof(double) * 2 * (size_t)n);
+        c->nstage[c->nstages] = n;
+        memcpy(c->stage[c->nstages++], cur, sizeof(double) * 2 * (size_t)n);
         if (n == 0)
             break;
     }
@@ -103,27 +107,51 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     return 0;
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+static void hatch(int ox, int oy, int n, const double *xy)
+{
+    if (n < 3)
+        return;
+    int pts[2 * (4 * LAB_MAX_POINTS + 8)];
+    for (int i = 0; i < n; i++) {
+        pts[2 * i] = lab_sx(ox, xy[2 * i]);
+        pts[2 * i + 1] = lab_sy(oy, xy[2 * i + 1]);
+    }
+    setfillstyle(HATCH_FILL, YELLOW);
+    setcolor(YELLOW);
+    fillpoly(n, pts);
+}
+
+/* Step k: window edge k in yellow, the polygon it receives in white, what
+ * it gives to the next edge hatched. */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct lab_clip_poly *c = r->data;
-    const int ox = 80, oy = 440;
-    lab_caption(a->module);
+    if (k >= c->nstages)
+        k = c->nstages - 1;
+    static const char legend[] = "dashed: the polygon; white: into this edge; hatched: out of it";
+    double bx[4] = { c->xmin, c->ymin, c->xmax, c->ymax };
+    for (int i = 0; i < c->n; i++)
+        for (int e = 0; e < 2; e++) {
+            if (c->in[2 * i + e] < bx[e]) bx[e] = c->in[2 * i + e];
+            if (c->in[2 * i + e] > bx[2 + e]) bx[2 + e] = c->in[2 * i + e];
+        }
+    int ox, oy;
+    lab_clip_scene(a->module, r, k, legend, bx[0], bx[1], bx[2], bx[3], &ox, &oy);
     lab_draw_window(c->xmin, c->ymin, c->xmax, c->ymax, ox, oy);
     setlinestyle(DASHED_LINE, 0, NORM_WIDTH);
     lab_poly(ox, oy, c->n, c->in, LIGHTRED);
     setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
-    if (c->nout >= 3) {
-        int pts[2 * (4 * LAB_MAX_POINTS + 8)];
-        for (int i = 0; i < c->nout; i++) {
-            pts[2 * i] = lab_sx(ox, c->out[2 * i]);
-            pts[2 * i + 1] = lab_sy(oy, c->out[2 * i + 1]);
-        }
-        setfillstyle(HATCH_FILL, YELLOW);
-        setcolor(YELLOW);
-        fillpoly(c->nout, pts);
-    }
-    lab_label(8, 450, WHITE, "clipped polygon: %d vertices", c->nout);
-    lab_label(8, 462, LIGHTGRAY, "dashed: the polygon; hatched: after clipping left, right, bottom, top");
+    if (k > 0)
+        lab_poly(ox, oy, c->nstage[k - 1], c->stage[k - 1], WHITE);
+    hatch(ox, oy, c->nstage[k], c->stage[k]);
+    lab_draw_window_edge(c->xmin, c->ymin, c->xmax, c->ymax, ox, oy, k, YELLOW);
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    const struct lab_clip_poly *c = r->data;
+    draw_step(a, r, c->nstages - 1);
 }
 
 static const struct lab_qa pre[] = {
@@ -153,4 +181,5 @@ const struct lab_module lab_module_sutherland_hodgman = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
 };

@@ -352,6 +352,62 @@ static int label_step(double cell, int need)
     return 100000000;
 }
 
+/* Places the lines of tl in v's panel rectangle; when they do not fit, the
+ * current (last yellow) line stays in view, about two thirds down, with its
+ * table's header on top. */
+static void panel_place(struct lab_view *v, const struct text_list *t)
+{
+    const struct lab_frame *f = &v->f;
+    const struct text_list tl = *t;
+    int cur = -1;
+    for (int i = 0; i < tl.n; i++)
+        if (tl.l[i].color == YELLOW)
+            cur = i;
+    int room = (v->panel_b - v->panel_t) / f->lh;
+    if (room > LAB_PANEL_LINES)
+        room = LAB_PANEL_LINES;
+    if (room < 1)
+        return;
+    int s = 0, e = tl.n, sticky = -1;
+    if (tl.n > room) {
+        int c = cur >= 0 ? cur : tl.n - 1;
+        e = c + 1 + (room - 1) / 3;
+        if (e > tl.n)
+            e = tl.n;
+        s = e - room > 0 ? e - room : 0;
+        int h = -1;
+        for (int i = c; i >= 0 && h < 0; i--)
+            if (tl.l[i].header)
+                h = i;
+        if (h >= 0 && h < s && room > 1) {
+            sticky = h;
+            s++;
+        }
+        if (e > s + room - (sticky >= 0))
+            e = s + room - (sticky >= 0);
+    }
+    int y = v->panel_t;
+    v->hidden_above = 0;
+    for (int i = 0; i < s; i++)
+        v->hidden_above += i != sticky;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = pass ? s : sticky; i >= 0 && i < (pass ? e : sticky + 1); i++) {
+            if (v->n >= LAB_PANEL_LINES)
+                break;
+            struct lab_panel_line *pl = &v->line[v->n];
+            pl->x = v->panel_l;
+            pl->y = y;
+            pl->color = tl.l[i].color;
+            snprintf(pl->text, sizeof pl->text, "%s", tl.l[i].text);
+            if (i == cur)
+                v->current = v->n;
+            v->n++;
+            y += f->lh;
+            if (pass == 0)
+                break;
+        }
+}
+
 void lab_view_layout(struct lab_view *v, const struct lab_frame *f, const struct lab_module *m,
                      const struct lab_result *r, int upto, const struct lab_module *om,
                      const struct lab_result *other)
@@ -424,52 +480,33 @@ void lab_view_layout(struct lab_view *v, const struct lab_frame *f, const struct
         compare_text(&tl, m, r, om, other, chars);
     else
         panel_text(&tl, r, upto, chars);
-    int cur = -1;
-    for (int i = 0; i < tl.n; i++)
-        if (tl.l[i].color == YELLOW)
-            cur = i;
-    int room = (v->panel_b - v->panel_t) / f->lh;
-    if (room > LAB_PANEL_LINES)
-        room = LAB_PANEL_LINES;
-    int s = 0, e = tl.n, sticky = -1;
-    if (tl.n > room) {
-        /* Scroll: the current line about two thirds down, its table's header on top. */
-        int c = cur >= 0 ? cur : tl.n - 1;
-        e = c + 1 + (room - 1) / 3;
-        if (e > tl.n)
-            e = tl.n;
-        s = e - room > 0 ? e - room : 0;
-        int h = -1;
-        for (int i = c; i >= 0 && h < 0; i--)
-            if (tl.l[i].header)
-                h = i;
-        if (h >= 0 && h < s) {
-            sticky = h;
-            s++;
-        }
-        if (e > s + room - (sticky >= 0))
-            e = s + room - (sticky >= 0);
-    }
-    int y = v->panel_t;
-    v->hidden_above = 0;
-    for (int i = 0; i < s; i++)
-        v->hidden_above += i != sticky;
-    for (int pass = 0; pass < 2; pass++)
-        for (int i = pass ? s : sticky; i >= 0 && i < (pass ? e : sticky + 1); i++) {
-            if (v->n >= LAB_PANEL_LINES)
-                break;
-            struct lab_panel_line *pl = &v->line[v->n];
-            pl->x = v->panel_l;
-            pl->y = y;
-            pl->color = tl.l[i].color;
-            snprintf(pl->text, sizeof pl->text, "%s", tl.l[i].text);
-            if (i == cur)
-                v->current = v->n;
-            v->n++;
-            y += f->lh;
-            if (pass == 0)
-                break;
-        }
+    panel_place(v, &tl);
+    free(tl.l);
+}
+
+void lab_panel_layout(struct lab_view *v, const struct lab_frame *f, const struct lab_result *r, int upto,
+                      int l, int t, int rt, int b)
+{
+    memset(v, 0, sizeof *v);
+    v->f = *f;
+    v->current = -1;
+    int table_w, note_w, room = (rt - l) / f->cw;
+    trace_measure(&r->trace, &table_w, &note_w);
+    int chars = table_w > note_w ? table_w : note_w;
+    if (chars > room)
+        chars = room;
+    if (chars < 1)
+        chars = 1;
+    if (chars > LAB_PANEL_TEXT - 1)
+        chars = LAB_PANEL_TEXT - 1;
+    v->chars = chars;
+    v->panel_l = l;
+    v->panel_r = l + chars * f->cw;
+    v->panel_t = t;
+    v->panel_b = b;
+    struct text_list tl = { 0 };
+    panel_text(&tl, r, upto, chars);
+    panel_place(v, &tl);
     free(tl.l);
 }
 
@@ -637,4 +674,128 @@ void lab_draw_raster(const struct lab_args *a, const struct lab_result *r)
 {
     int n = lab_grid_steps(r);
     lab_grid_draw(a->module, r, n > 0 ? n - 1 : 0, NULL, NULL);
+}
+
+/* Step k's trace lines as text: a row as "header value" pairs (so p, q, u1,
+ * u2 or the outcodes of that step are named), a note as it is. */
+static void step_text(const struct lab_trace *t, int k, struct text_list *out, int cols)
+{
+    int header = -1, rows = 0;
+    for (int i = 0; i < t->n; i++)
+        rows += t->lines[i].kind == LAB_ROW && t->lines[i].step == k;
+    struct table tb = { 0 };
+    for (int i = 0; i < t->n; i++) {
+        const struct lab_line *l = &t->lines[i];
+        if (l->kind == LAB_HEADER) {
+            header = i;
+            table_measure(t, i, &tb);
+        }
+        if (l->step != k)
+            continue;
+        if (l->kind == LAB_NOTE) {
+            text_wrap(out, l->text, cols, YELLOW, i);
+            continue;
+        }
+        if (l->kind == LAB_HEADER && rows > 1) /* several rows: a table */
+            table_row(out, &tb, l->text, cols, WHITE, i);
+        if (l->kind != LAB_ROW)
+            continue;
+        if (rows > 1) {
+            table_row(out, &tb, l->text, cols, YELLOW, i);
+            continue;
+        }
+        char buf[1024], name[LAB_PANEL_TEXT], cell[LAB_PANEL_TEXT];
+        size_t w = 0;
+        int n = count_cells(l->text);
+        buf[0] = '\0';
+        for (int c = 0; c < n && w < sizeof buf; c++) {
+            lab_trace_cell_of(l->text, c, cell, sizeof cell);
+            if (header < 0 || !lab_trace_cell_of(t->lines[header].text, c, name, sizeof name))
+                name[0] = '\0';
+            /* name and value joined by CP437's no-break space (drawn blank), so a
+             * wrap never parts them */
+            int m = snprintf(buf + w, sizeof buf - w, "%s%s%s%s", c ? "   " : "", name, name[0] ? "\xff" : "", cell);
+            if (m > 0)
+                w += (size_t)m;
+        }
+        /* Wrapped between pairs: a pair is never split unless it alone is too wide. */
+        text_wrap(out, buf, cols, YELLOW, i);
+    }
+}
+
+struct step_geometry {
+    struct lab_frame f;
+    struct text_list band; /* legend and step lines */
+    int band_t;            /* top of the band */
+    int panel_l;           /* left of the trace panel, f.w if none */
+};
+
+static void step_geometry(struct step_geometry *g, const struct lab_result *r, int k, const char *legend)
+{
+    lab_frame_current(&g->f);
+    const struct lab_frame *f = &g->f;
+    memset(&g->band, 0, sizeof g->band);
+    /* A panel when the canvas is wide for its text scale (1920x1080 at 2). */
+    g->panel_l = f->w;
+    int table_w, note_w;
+    trace_measure(&r->trace, &table_w, &note_w);
+    if (f->w / f->scale >= 900) {
+        int chars = table_w > note_w ? table_w : note_w, most = f->w * 40 / 100 / f->cw;
+        g->panel_l = f->w - 8 * f->scale - (chars < most ? chars : most) * f->cw;
+    }
+    int cols = (g->panel_l - 16 * f->scale) / f->cw;
+    if (legend && *legend)
+        text_wrap(&g->band, legend, cols, LIGHTGRAY, -1);
+    step_text(&r->trace, k, &g->band, cols);
+    g->band_t = f->bottom - g->band.n * f->lh - 2 * f->scale;
+    if (g->band_t < f->top + (f->bottom - f->top) / 3) /* the scene keeps two thirds */
+        g->band_t = f->top + (f->bottom - f->top) / 3;
+}
+
+void lab_step_area(const struct lab_result *r, int k, const char *legend, int *l, int *t, int *rt, int *b)
+{
+    struct step_geometry g;
+    step_geometry(&g, r, k, legend);
+    *l = 8 * g.f.scale;
+    *t = g.f.top + 2 * g.f.lh; /* room for labels above the top vertex */
+    *rt = g.panel_l - 8 * g.f.scale;
+    *b = g.band_t - 2 * g.f.lh;
+    free(g.band.l);
+}
+
+void lab_scene_zoomed(double zoom, int l, int t)
+{
+    if (zoom >= 1)
+        return;
+    struct lab_frame f;
+    lab_frame_current(&f);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
+    lab_label(l, t, LIGHTGRAY, "zoomed out 1:%.2f to show it all", 1 / zoom);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
+}
+
+void lab_step_view(const struct lab_result *r, int k, const char *legend)
+{
+    struct step_geometry g;
+    step_geometry(&g, r, k, legend);
+    const struct lab_frame *f = &g.f;
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f->scale);
+    settextjustify(LEFT_TEXT, TOP_TEXT);
+    setfillstyle(SOLID_FILL, BLACK);
+    bar(0, g.band_t - f->scale, g.panel_l - 1, f->bottom - 1);
+    for (int i = 0; i < g.band.n && g.band_t + (i + 1) * f->lh <= f->bottom; i++)
+        lab_label(8 * f->scale, g.band_t + i * f->lh, g.band.l[i].color, "%s", g.band.l[i].text);
+    free(g.band.l);
+    if (g.panel_l < f->w) {
+        struct lab_view *v = malloc(sizeof *v);
+        if (v) {
+            setfillstyle(SOLID_FILL, BLACK);
+            bar(g.panel_l - 4 * f->scale, f->top, f->w - 1, f->bottom - 1);
+            lab_panel_layout(v, f, r, k, g.panel_l, f->top + 4 * f->scale, f->w - 8 * f->scale,
+                             f->bottom - 2 * f->scale);
+            draw_panel(v);
+            free(v);
+        }
+    }
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
 }

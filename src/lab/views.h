@@ -64,6 +64,23 @@ void lab_view_layout(struct lab_view *v, const struct lab_frame *f, const struct
                      const struct lab_result *r, int upto, const struct lab_module *om,
                      const struct lab_result *other);
 
+/* lab_panel_layout - only the trace panel of r at step upto, in the
+ * rectangle l..rt, t..b of frame f (as wide as its text needs, at most the
+ * rectangle). The scenes that are not grids put their trace there. */
+void lab_panel_layout(struct lab_view *v, const struct lab_frame *f, const struct lab_result *r, int upto,
+                      int l, int t, int rt, int b);
+/* The step views of the scenes that are not grids: the frame below the
+ * caption is split into the scene, a band at the bottom (a grey legend line,
+ * then step k's trace lines in yellow: a row as "header value" pairs, so the
+ * outcodes or p, q, u1, u2 of that step are named; several rows as a table)
+ * and, when the canvas is wide, the whole trace panel on the right.
+ * lab_step_area - the scene's rectangle; lab_step_view draws band and panel
+ * (call it after the scene, with the same k and legend). */
+void lab_step_area(const struct lab_result *r, int k, const char *legend, int *l, int *t, int *rt, int *b);
+void lab_step_view(const struct lab_result *r, int k, const char *legend);
+/* lab_scene_zoomed - says "zoomed out 1:N" at the scene's top left when zoom < 1. */
+void lab_scene_zoomed(double zoom, int l, int t);
+
 /* lab_draw_raster - a raster module's draw(): the grid view with every step shown. */
 void lab_draw_raster(const struct lab_args *a, const struct lab_result *r);
 

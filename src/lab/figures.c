@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "lab.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     { "figure", LAB_CHOICE, 0, 0, "hut", "hut|face|kite|fish|boat", "which figure", 0, 0 },
@@ -68,7 +69,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     struct lab_trace *t = &r->trace;
     int dx = lab_int(a, "dx"), dy = lab_int(a, "dy");
     const char *fig = lab_choice_word(a, "figure");
-    lab_trace_header(t, "call");
+    lab_trace_header(t, "call"); /* the k-th call is step k */
     if (!strcmp(fig, "hut")) {
         /* The manual's hut: roof, gable with a round window, two walls,
          * a window with a cross, a door with an arched top. */
@@ -120,7 +121,8 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         C(WHITE, 220, 220, 12);
         C(BLUE, 216, 220, 4);
         A(LIGHTCYAN, 260, 240, 300, 60, 40);
-        A(LIGHTBLUE, 330, 170, 20, 160, 40);
+        /* The dorsal fin: its ends (300 +- 34.6, 177) lie on the body's outline. */
+        A(LIGHTBLUE, 300, 197, 30, 150, 40);
         L(LIGHTGRAY, 190, 260, 210, 270);
         C(LIGHTBLUE, 150, 180, 6);
         C(LIGHTBLUE, 130, 150, 9);
@@ -141,17 +143,26 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         A(LIGHTBLUE, 420, 390, 0, 180, 30);
         C(YELLOW, 540, 90, 30);
     }
+    lab_trace_set_step(t, f->n - 1);
     lab_trace_note(t, "%d primitive calls", f->n);
     return 0;
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+/* Step k: calls 0..k made, call k in yellow (the figure is in the
+ * manual's screen coordinates, 640x480, so it is drawn as they say). */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct figure *f = r->data;
+    if (k >= f->n)
+        k = f->n - 1;
+    char legend[160];
+    snprintf(legend, sizeof legend, "%s: %d calls of line, circle, arc, ellipse, rectangle; yellow: call %d",
+             lab_choice_word(a, "figure"), f->n, k);
     lab_caption(a->module);
-    for (int i = 0; i < f->n; i++) {
+    for (int i = 0; i <= k; i++) {
         const struct prim *p = &f->p[i];
-        setcolor(p->color);
+        setcolor(i == k && k < f->n - 1 ? YELLOW : p->color);
+        setlinestyle(SOLID_LINE, 0, i == k && k < f->n - 1 ? THICK_WIDTH : NORM_WIDTH);
         switch (p->kind) {
         case P_LINE: line(p->v[0], p->v[1], p->v[2], p->v[3]); break;
         case P_CIRCLE: circle(p->v[0], p->v[1], p->v[2]); break;
@@ -160,8 +171,14 @@ static void draw(const struct lab_args *a, const struct lab_result *r)
         case P_RECT: rectangle(p->v[0], p->v[1], p->v[2], p->v[3]); break;
         }
     }
-    lab_label(8, 464, LIGHTGRAY, "%s: %d calls of line, circle, arc, ellipse, rectangle (--trace lists them)",
-              lab_choice_word(a, "figure"), f->n);
+    setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    const struct figure *f = r->data;
+    draw_step(a, r, f->n - 1);
 }
 
 static const struct lab_qa pre[] = {
@@ -179,7 +196,7 @@ static const struct lab_qa post[] = {
       "or from a seed point (flood fill, boundary fill). See experiment 13." },
     { "Draw the hut on the Linux platform.",
       "bgilab run figures --figure hut, or the manual's program compiled with barebgi: "
-      "cc hut.c -lbarebgi && ./a.out on the console." },
+      "cc hut.c $(pkg-config --cflags --libs barebgi) -o hut && ./hut on the console." },
     { NULL, NULL }
 };
 
@@ -196,4 +213,5 @@ const struct lab_module lab_module_figures = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
 };

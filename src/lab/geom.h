@@ -31,6 +31,8 @@ struct lab_xform2d {
     int n;
     double in[2 * LAB_MAX_POINTS], out[2 * LAB_MAX_POINTS];
     lab_mat3 m;
+    int nchain;          /* the basic matrices in the order they apply (step k: chain[k]) */
+    lab_mat3 chain[5];
     int has_pivot, has_line;
     double px, py, angle; /* pivot / point and direction of the mirror line */
 };
@@ -41,6 +43,10 @@ struct lab_xform3d {
     double pin[8][2], pout[8][2]; /* projected (screen offsets from the view centre) */
     int vin[8], vout[8];          /* vertex in front of the eye (perspective) */
     lab_mat4 m;
+    int nchain;                   /* the basic matrices in the order they apply */
+    lab_mat4 chain[5];
+    int proj;                     /* 0 orthographic, 1 oblique, 2 perspective */
+    double d;
 };
 
 #endif

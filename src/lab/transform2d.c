@@ -17,6 +17,7 @@
 #include <graphics.h>
 
 #include "geom.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     { "op", LAB_CHOICE, 0, 0, "rotate-pivot",
@@ -51,6 +52,9 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     double sh = lab_real(a, "sh");
     struct lab_trace *t = &r->trace;
     lab_mat3 m;
+    /* Step k shows the object after the first k + 1 matrices; a composite's
+     * last step is M and the points, a single matrix has just that step. */
+    lab_trace_set_step(t, 0);
 
     if (!strcmp(op, "translate")) {
         m = lab_mat3_translate(tx, ty);
@@ -66,9 +70,13 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         lab_mat3 to = lab_mat3_translate(-px, -py), back = lab_mat3_translate(px, py);
         lab_mat3 b = rot ? lab_mat3_rotate(ang) : lab_mat3_scale(sx, sy);
         lab_mat3_note(t, "T(-px, -py): the pivot to the origin", &to);
+        lab_trace_set_step(t, 1);
         lab_mat3_note(t, rot ? "R(angle)" : "S(sx, sy)", &b);
+        lab_trace_set_step(t, 2);
         lab_mat3_note(t, "T(px, py): back", &back);
+        lab_trace_set_step(t, 3);
         m = lab_mat3_mul(back, lab_mat3_mul(b, to));
+        d->chain[0] = to, d->chain[1] = b, d->chain[2] = back, d->nchain = 3;
         lab_mat3_note(t, rot ? "M = T(p) R T(-p)" : "M = T(p) S T(-p)", &m);
         d->has_pivot = 1;
     } else if (!strcmp(op, "reflect-x")) {
@@ -89,12 +97,20 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         /* The line through (px, py) in direction angle (slope tan(angle)). */
         lab_mat3 to = lab_mat3_translate(-px, -py), back = lab_mat3_translate(px, py);
         lab_mat3 rot = lab_mat3_rotate(-ang), unrot = lab_mat3_rotate(ang), mx = lab_mat3_scale(1, -1);
+        lab_trace_set_step(t, -1);
         lab_trace_note(t, "line through (%g, %g) at %g degrees", px, py, ang);
+        lab_trace_set_step(t, 0);
         lab_mat3_note(t, "T(-p): the line through the origin", &to);
+        lab_trace_set_step(t, 1);
         lab_mat3_note(t, "R(-angle): the line onto the x axis", &rot);
+        lab_trace_set_step(t, 2);
         lab_mat3_note(t, "reflect about x", &mx);
-        lab_mat3_note(t, "R(angle), then T(p): back", &unrot);
+        lab_trace_set_step(t, 3);
+        lab_mat3 home = lab_mat3_mul(back, unrot);
+        lab_mat3_note(t, "R(angle), then T(p): back", &home);
+        lab_trace_set_step(t, 4);
         m = lab_mat3_mul(back, lab_mat3_mul(unrot, lab_mat3_mul(mx, lab_mat3_mul(rot, to))));
+        d->chain[0] = to, d->chain[1] = rot, d->chain[2] = mx, d->chain[3] = home, d->nchain = 4;
         lab_mat3_note(t, "M = T(p) R(angle) Mx R(-angle) T(-p)", &m);
         d->has_line = 1;
     } else if (!strcmp(op, "shear-x")) {
@@ -106,12 +122,18 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     } else { /* composite */
         lab_mat3 T = lab_mat3_translate(tx, ty), R = lab_mat3_rotate(ang), S = lab_mat3_scale(sx, sy);
         lab_mat3_note(t, "T(tx, ty) first", &T);
+        lab_trace_set_step(t, 1);
         lab_mat3_note(t, "then R(angle)", &R);
+        lab_trace_set_step(t, 2);
         lab_mat3_note(t, "then S(sx, sy)", &S);
+        lab_trace_set_step(t, 3);
         m = lab_mat3_mul(S, lab_mat3_mul(R, T));
+        d->chain[0] = T, d->chain[1] = R, d->chain[2] = S, d->nchain = 3;
         lab_mat3_note(t, "M = S R T (the rightmost applies first)", &m);
     }
     d->m = m;
+    if (d->nchain == 0)
+        d->chain[0] = m, d->nchain = 1;
     d->px = px;
     d->py = py;
     d->angle = ang;
@@ -125,40 +147,90 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     return 0;
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+/* The object after the first k + 1 matrices of the chain (all of M past it). */
+static void partial(const struct lab_xform2d *d, int k, double *out)
+{
+    lab_mat3 p = lab_mat3_identity();
+    for (int i = 0; i <= k && i < d->nchain; i++)
+        p = lab_mat3_mul(d->chain[i], p);
+    for (int i = 0; i < d->n; i++)
+        lab_mat3_apply(&p, d->in[2 * i], d->in[2 * i + 1], &out[2 * i], &out[2 * i + 1]);
+}
+
+static void grow(double *box, double x, double y)
+{
+    if (x < box[0]) box[0] = x;
+    if (y < box[1]) box[1] = y;
+    if (x > box[2]) box[2] = x;
+    if (y > box[3]) box[3] = y;
+}
+
+/* Step k: the object (cyan), before this step's matrix (grey) and after it
+ * (yellow); the view fits the object, every image of it and the origin. */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct lab_xform2d *d = r->data;
-    const int ox = 320, oy = 250;
+    int steps = lab_trace_steps(&r->trace);
+    if (k >= steps)
+        k = steps - 1;
+    static const char legend[] = "cyan: the object; grey: before this step; yellow: after it";
+    double before[2 * LAB_MAX_POINTS], after[2 * LAB_MAX_POINTS], img[2 * LAB_MAX_POINTS];
+    partial(d, k - 1, before);
+    partial(d, k, after);
+    double box[4] = { 0, 0, 0, 0 };
+    for (int s = -1; s < d->nchain; s++) {
+        partial(d, s, img);
+        for (int i = 0; i < d->n; i++)
+            grow(box, img[2 * i], img[2 * i + 1]);
+    }
+    if (d->has_pivot || d->has_line)
+        grow(box, d->px, d->py);
     lab_caption(a->module);
+    struct lab_frame f;
+    lab_frame_current(&f);
+    const int u = f.scale;
+    int l, t, rt, b, ox, oy;
+    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+    double z = lab_scene_fit(box[0] - 20, box[1] - 20, box[2] + 20, box[3] + 20, l, t, rt, b, u, &ox, &oy);
     lab_axes(ox, oy);
+    lab_scene_zoomed(z, l, t - f.lh);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, u);
     if (d->has_line) {
         double c, s;
         lab_cos_sin(d->angle, &c, &s);
+        double reach = 2 * (box[2] - box[0] + box[3] - box[1]) + 900;
         setcolor(BROWN);
-        line(lab_sx(ox, d->px - 900 * c), lab_sy(oy, d->py - 900 * s), lab_sx(ox, d->px + 900 * c),
-             lab_sy(oy, d->py + 900 * s));
+        line(lab_sx(ox, d->px - reach * c), lab_sy(oy, d->py - reach * s), lab_sx(ox, d->px + reach * c),
+             lab_sy(oy, d->py + reach * s));
     }
     if (!strcmp(lab_choice_word(a, "op"), "reflect-yx")) {
+        double e = box[2] - box[0] + box[3] - box[1] + 240;
         setcolor(BROWN);
-        line(lab_sx(ox, -240), lab_sy(oy, -240), lab_sx(ox, 240), lab_sy(oy, 240));
+        line(lab_sx(ox, -e), lab_sy(oy, -e), lab_sx(ox, e), lab_sy(oy, e));
     }
     lab_poly(ox, oy, d->n, d->in, LIGHTCYAN);
-    lab_poly(ox, oy, d->n, d->out, YELLOW);
+    if (k > 0 && k < d->nchain + 1) {
+        setlinestyle(DOTTED_LINE, 0, NORM_WIDTH);
+        lab_poly(ox, oy, d->n, before, LIGHTGRAY);
+        setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
+    }
+    lab_poly(ox, oy, d->n, after, YELLOW);
     for (int i = 0; i < d->n; i++) {
-        lab_label(lab_sx(ox, d->in[2 * i]) + 3, lab_sy(oy, d->in[2 * i + 1]) + 3, LIGHTCYAN, "%c", 'A' + i % 26);
-        lab_label(lab_sx(ox, d->out[2 * i]) + 3, lab_sy(oy, d->out[2 * i + 1]) + 3, YELLOW, "%c'", 'A' + i % 26);
+        lab_label(lab_sx(ox, d->in[2 * i]) + 3 * u, lab_sy(oy, d->in[2 * i + 1]) + 3 * u, LIGHTCYAN, "%c",
+                  'A' + i % 26);
+        lab_label(lab_sx(ox, after[2 * i]) + 3 * u, lab_sy(oy, after[2 * i + 1]) + 3 * u, YELLOW, "%c'",
+                  'A' + i % 26);
     }
     if (d->has_pivot || d->has_line) {
         setcolor(LIGHTRED);
-        circle(lab_sx(ox, d->px), lab_sy(oy, d->py), 3);
+        circle(lab_sx(ox, d->px), lab_sy(oy, d->py), 3 * u);
     }
-    /* The matrix, bottom left, above the kiosk's 12-row footer. */
-    lab_label(8, 422, WHITE, "%s:  M =", lab_choice_word(a, "op"));
-    for (int i = 0; i < 3; i++)
-        lab_label(8, 434 + 10 * i, LIGHTGRAY, "[ %8.3f %8.3f %8.3f ]", d->m.m[i][0] + 0.0, d->m.m[i][1] + 0.0,
-                  d->m.m[i][2] + 0.0);
-    lab_label(400, 434, LIGHTCYAN, "object");
-    lab_label(400, 444, YELLOW, "transformed");
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    draw_step(a, r, lab_trace_steps(&r->trace) - 1);
 }
 
 static const struct lab_qa pre[] = {
@@ -197,4 +269,5 @@ const struct lab_module lab_module_transform2d = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
 };

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "geom.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     { "op", LAB_CHOICE, 0, 0, "composite", "translate|rotate-x|rotate-y|rotate-z|scale|composite",
@@ -103,6 +104,8 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     double ang = lab_real(a, "angle");
     struct lab_trace *t = &r->trace;
     lab_mat4 m;
+    /* Steps: one per matrix (a composite then shows M), then the projection. */
+    lab_trace_set_step(t, 0);
     if (!strcmp(op, "translate")) {
         m = translate(lab_real(a, "tx"), lab_real(a, "ty"), lab_real(a, "tz"));
         lab_mat4_note(t, "T(tx, ty, tz)", &m);
@@ -119,17 +122,25 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         lab_mat4 S = scale(lab_real(a, "sx"), lab_real(a, "sy"), lab_real(a, "sz"));
         lab_mat4 Rx = rotate(0, ang), Ry = rotate(1, ang), Rz = rotate(2, ang);
         lab_mat4 T = translate(lab_real(a, "tx"), lab_real(a, "ty"), lab_real(a, "tz"));
-        lab_mat4_note(t, "S(sx, sy, sz) first", &S);
-        lab_mat4_note(t, "Rx(angle)", &Rx);
-        lab_mat4_note(t, "Ry(angle)", &Ry);
-        lab_mat4_note(t, "Rz(angle)", &Rz);
-        lab_mat4_note(t, "T(tx, ty, tz) last", &T);
+        const lab_mat4 chain[5] = { S, Rx, Ry, Rz, T };
+        static const char *const names[5] = { "S(sx, sy, sz) first", "Rx(angle)", "Ry(angle)", "Rz(angle)",
+                                              "T(tx, ty, tz) last" };
+        for (int i = 0; i < 5; i++) {
+            lab_trace_set_step(t, i);
+            lab_mat4_note(t, names[i], &chain[i]);
+            c->chain[i] = chain[i];
+        }
+        c->nchain = 5;
+        lab_trace_set_step(t, 5);
         m = lab_mat4_mul(T, lab_mat4_mul(Rz, lab_mat4_mul(Ry, lab_mat4_mul(Rx, S))));
         lab_mat4_note(t, "M = T Rz Ry Rx S", &m);
     }
     c->m = m;
-    int proj = lab_choice(a, "projection");
-    double d = lab_real(a, "d");
+    if (c->nchain == 0)
+        c->chain[0] = m, c->nchain = 1;
+    lab_trace_set_step(t, c->nchain + (c->nchain > 1));
+    int proj = c->proj = lab_choice(a, "projection");
+    double d = c->d = lab_real(a, "d");
     lab_trace_note(t, "projection: %s%s", lab_choice_word(a, "projection"),
                    proj == 2 ? " (x d/(d-z), y d/(d-z))" : proj == 1 ? " (x + z/2 cos45, y + z/2 sin45)" : " (x, y)");
     lab_trace_header(t, "v|x|y|z|x'|y'|z'|screen x|screen y");
@@ -163,23 +174,73 @@ static void draw_cube(const double p[8][2], const int ok[8], int ox, int oy, int
         }
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+/* The cube after the first k + 1 matrices (all of M from the composite's M
+ * step on), projected. */
+static void partial(const struct lab_xform3d *c, int k, double p[8][2], int ok[8])
+{
+    lab_mat4 m = lab_mat4_identity();
+    for (int i = 0; i <= k && i < c->nchain; i++)
+        m = lab_mat4_mul(c->chain[i], m);
+    for (int v = 0; v < 8; v++) {
+        double q[3];
+        lab_mat4_apply(&m, c->in[v], q);
+        ok[v] = project(c->proj, c->d, q, p[v]);
+    }
+}
+
+/* Step k: the original (left) and the cube after this step's matrix
+ * (right; before it dotted), both projected, at one zoom that fits every
+ * image; the last step is the projection with the screen coordinates. */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct lab_xform3d *c = r->data;
+    int steps = lab_trace_steps(&r->trace);
+    if (k >= steps)
+        k = steps - 1;
+    static const char legend[] = "left: the cube; right: after this step (dotted: before it), projected";
+    double box[4] = { 0, 0, 0, 0 }, p[8][2], before[8][2];
+    int ok[8], okb[8];
+    for (int s = -1; s < c->nchain; s++) {
+        partial(c, s, p, ok);
+        for (int v = 0; v < 8; v++)
+            if (ok[v]) {
+                if (p[v][0] < box[0]) box[0] = p[v][0];
+                if (p[v][1] < box[1]) box[1] = p[v][1];
+                if (p[v][0] > box[2]) box[2] = p[v][0];
+                if (p[v][1] > box[3]) box[3] = p[v][1];
+            }
+    }
+    partial(c, k, p, ok);
+    partial(c, k - 1, before, okb);
     lab_caption(a->module);
-    lab_label(20, 30, LIGHTCYAN, "original");
-    lab_label(340, 30, YELLOW, "%s", lab_choice_word(a, "op"));
-    const int oy = 300;
-    lab_axes(160, oy);
+    struct lab_frame f;
+    lab_frame_current(&f);
+    int l, t, rt, b, ox, oy;
+    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+    int mid = (l + rt) / 2;
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
+    lab_label(l, t - f.lh, LIGHTCYAN, "original");
+    lab_label(mid + 8 * f.scale, t - f.lh, YELLOW, "%s", k < c->nchain ? "this step" : lab_choice_word(a, "op"));
     setcolor(DARKGRAY);
-    line(480, 20, 480, 479);
-    draw_cube(c->pin, c->vin, 160, oy, LIGHTCYAN);
-    draw_cube(c->pout, c->vout, 480, oy, YELLOW);
-    lab_label(8, 410, WHITE, "M =");
-    for (int i = 0; i < 4; i++)
-        lab_label(40, 410 + 10 * i, LIGHTGRAY, "[ %8.3f %8.3f %8.3f %8.3f ]", c->m.m[i][0] + 0.0, c->m.m[i][1] + 0.0,
-                  c->m.m[i][2] + 0.0, c->m.m[i][3] + 0.0);
-    lab_label(8, 460, LIGHTGRAY, "projection: %s", lab_choice_word(a, "projection"));
+    line(mid, f.top, mid, b + f.lh);
+    double z = lab_scene_fit(box[0] - 10, box[1] - 10, box[2] + 10, box[3] + 10, l, t, mid - 8 * f.scale, b,
+                             f.scale, &ox, &oy);
+    draw_cube(c->pin, c->vin, ox, oy, LIGHTCYAN);
+    lab_scene_fit(box[0] - 10, box[1] - 10, box[2] + 10, box[3] + 10, mid + 8 * f.scale, t, rt, b, f.scale, &ox,
+                  &oy);
+    if (k > 0 && k < c->nchain) {
+        setlinestyle(DOTTED_LINE, 0, NORM_WIDTH);
+        draw_cube(before, okb, ox, oy, LIGHTGRAY);
+        setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
+    }
+    draw_cube(p, ok, ox, oy, YELLOW);
+    lab_scene_zoomed(z, l, t);
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    draw_step(a, r, lab_trace_steps(&r->trace) - 1);
 }
 
 static const struct lab_qa pre[] = {
@@ -215,4 +276,5 @@ const struct lab_module lab_module_transform3d = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
 };

@@ -133,7 +133,7 @@ void lab_trace_set_step(struct lab_trace *t, int k);
 /* lab_trace_steps - highest step of any line + 1 (0: no steps). */
 int lab_trace_steps(const struct lab_trace *t);
 /* lab_trace_text_column - column col of the table whose header is line
- * header holds words (a cell with a letter below the header): such columns
+ * header holds words (most cells below the header have a letter): such columns
  * are aligned left, numbers right. */
 int lab_trace_text_column(const struct lab_trace *t, int header, int col);
 /* lab_trace_rows - how many LAB_ROW lines; lab_trace_cell - cell col of the
@@ -172,6 +172,8 @@ struct lab_result {
     struct lab_trace trace;
     struct lab_pixels pixels; /* empty unless a raster algorithm */
     struct lab_shape ideal;   /* what the pixels approximate (grid view, tests) */
+    int extent_set;           /* the grid view shows at least x0..x1, y0..y1 (a fill's canvas) */
+    int extent_x0, extent_y0, extent_x1, extent_y1;
     char error[256];          /* compute() returning -1 says why here */
     void *data;               /* the module's own results for draw() */
     void (*free_data)(void *data);

@@ -18,7 +18,8 @@
 #include "lab.h"
 #include "views.h"
 
-enum { BG = 0, BORDER = 15, ISLAND = 12, FILL = 10 };
+/* The island is magenta, apart from the views' red step marker. */
+enum { BG = 0, BORDER = 15, ISLAND = 13, FILL = 10 };
 enum { MAXW = 64, MAXH = 48 };
 
 static const struct lab_param params[] = {
@@ -82,17 +83,21 @@ static int compute(const struct lab_args *a, struct lab_result *r)
             for (int x = sx + 2; x <= sx + 3 && x < w; x++)
                 if (g[y * w + x] == BG)
                     g[y * w + x] = ISLAND;
-    /* Step 0: the picture before filling (the grid's corners keep it in view). */
+    /* Step 0: the picture before filling; the grid view shows the whole canvas. */
     struct lab_trace *t = &r->trace;
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++)
             if (g[y * w + x] != BG)
                 lab_plot(&r->pixels, x, y, 0, g[y * w + x]);
-    lab_plot(&r->pixels, 0, 0, 0, g[0] ? g[0] : 8);
-    lab_plot(&r->pixels, w - 1, h - 1, 0, g[(h - 1) * w + w - 1] ? g[(h - 1) * w + w - 1] : 8);
+    r->extent_set = 1;
+    r->extent_x0 = r->extent_y0 = 0;
+    r->extent_x1 = w - 1;
+    r->extent_y1 = h - 1;
     unsigned char old = g[sy * w + sx];
-    lab_trace_note(t, "%s fill, %s-connected, seed (%d,%d) of colour %d; boundary colour %d, fill colour %d",
-                   boundary ? "boundary" : "flood", eight ? "8" : "4", sx, sy, old, BORDER, FILL);
+    lab_trace_note(t, "%s fill, %s-connected, seed (%d,%d) of colour %d; boundary colour %d (white), fill "
+                   "colour %d (green)%s",
+                   boundary ? "boundary" : "flood", eight ? "8" : "4", sx, sy, old, BORDER, FILL,
+                   lab_choice(a, "island") == 0 ? "; the island is colour 13 (magenta)" : "");
     lab_trace_header(t, "k|x|y|stack");
     lab_trace_row(t, "0|-|-|boundary drawn");
     static const int nb[8][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 }, { 1, 1 }, { -1, 1 }, { -1, -1 }, { 1, -1 } };

@@ -76,13 +76,20 @@ int lab_trace_steps(const struct lab_trace *t)
 
 int lab_trace_text_column(const struct lab_trace *t, int header, int col)
 {
+    /* Words in most of its cells (a column of numbers with one "boundary
+     * drawn" stays a column of numbers). */
     char cell[256];
+    int words = 0, cells = 0;
     for (int i = header + 1; i < t->n && t->lines[i].kind == LAB_ROW; i++)
-        if (lab_trace_cell_of(t->lines[i].text, col, cell, sizeof cell))
+        if (lab_trace_cell_of(t->lines[i].text, col, cell, sizeof cell)) {
+            cells++;
             for (const char *c = cell; *c; c++)
-                if (isalpha((unsigned char)*c))
-                    return 1;
-    return 0;
+                if (isalpha((unsigned char)*c)) {
+                    words++;
+                    break;
+                }
+        }
+    return 2 * words > cells;
 }
 
 int lab_trace_rows(const struct lab_trace *t)

@@ -330,6 +330,12 @@ static void bounds(struct lab_view *v, const struct lab_result *r, const struct 
             if (p->y > v->maxy) v->maxy = p->y;
         }
     }
+    if (r->extent_set) {
+        if (r->extent_x0 < v->minx) v->minx = r->extent_x0;
+        if (r->extent_x1 > v->maxx) v->maxx = r->extent_x1;
+        if (r->extent_y0 < v->miny) v->miny = r->extent_y0;
+        if (r->extent_y1 > v->maxy) v->maxy = r->extent_y1;
+    }
     if (v->minx > v->maxx)
         v->minx = v->miny = v->maxx = v->maxy = 0;
 }

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "geom.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     { "kind", LAB_CHOICE, 0, 0, "regular", "regular|manual", "a regular decagon, or the manual's figure", 0, 0 },
@@ -59,16 +60,31 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     return 0;
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+/* Step k: vertices 0..k joined, vertex k marked; the last step closes the
+ * decagon (the manual's screen coordinates, drawn as they say). */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct deca *d = r->data;
+    if (k > 9)
+        k = 9;
+    char legend[128];
+    snprintf(legend, sizeof legend, "%s decagon: drawpoly through 10 vertices and back to the first",
+             lab_choice_word(a, "kind"));
     lab_caption(a->module);
     setcolor(YELLOW);
-    drawpoly(11, d->pts);
-    for (int k = 0; k < 10; k++)
-        lab_label(d->pts[2 * k] + 4, d->pts[2 * k + 1] - 10, LIGHTGRAY, "%d", k);
-    lab_label(8, 464, LIGHTGRAY, "%s decagon: drawpoly through 10 vertices and back to the first",
-              lab_choice_word(a, "kind"));
+    drawpoly(k == 9 ? 11 : k + 1, d->pts);
+    for (int i = 0; i <= k; i++)
+        lab_label(d->pts[2 * i] + 4, d->pts[2 * i + 1] - 10, i == k && k < 9 ? YELLOW : LIGHTGRAY, "%d", i);
+    if (k < 9) {
+        setcolor(LIGHTRED);
+        circle(d->pts[2 * k], d->pts[2 * k + 1], 4);
+    }
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    draw_step(a, r, 9);
 }
 
 static const struct lab_qa pre[] = {
@@ -106,4 +122,5 @@ const struct lab_module lab_module_decagon = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
 };

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "clip.h"
+#include "views.h"
 
 static const struct lab_param params[] = {
     { "xwmin", LAB_REAL, -1000, 1000, "0", NULL, "window left (world)", 0, 0 },
@@ -71,21 +72,25 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     return 0;
 }
 
-static void draw(const struct lab_args *a, const struct lab_result *r)
+/* Step k: point k of the object mapped from the window to the viewport;
+ * the viewport's picture grows point by point (closed at the last step). */
+static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct wv *d = r->data;
+    if (k >= d->n)
+        k = d->n - 1;
     lab_caption(a->module);
     /* The world on the left: window scaled to fit 300 x 300 at (20, 60). */
     double ww = d->w[2] - d->w[0], wh = d->w[3] - d->w[1];
-    double k = 280.0 / (ww > wh ? ww : wh);
+    double zoom = 280.0 / (ww > wh ? ww : wh);
     int ox = 30, oy = 380;
     double wx[2 * LAB_MAX_POINTS];
     for (int i = 0; i < d->n; i++) {
-        wx[2 * i] = (d->in[2 * i] - d->w[0]) * k;
-        wx[2 * i + 1] = (d->in[2 * i + 1] - d->w[1]) * k;
+        wx[2 * i] = (d->in[2 * i] - d->w[0]) * zoom;
+        wx[2 * i + 1] = (d->in[2 * i + 1] - d->w[1]) * zoom;
     }
     setcolor(WHITE);
-    rectangle(ox, lab_sy(oy, wh * k), lab_sx(ox, ww * k), oy);
+    rectangle(ox, lab_sy(oy, wh * zoom), lab_sx(ox, ww * zoom), oy);
     lab_label(ox, oy + 6, WHITE, "window (%g,%g)-(%g,%g)", d->w[0], d->w[1], d->w[2], d->w[3]);
     lab_poly(ox, oy, d->n, wx, LIGHTCYAN);
     /* The screen on the right: the viewport as given (y measured up from the bottom). */
@@ -94,9 +99,26 @@ static void draw(const struct lab_args *a, const struct lab_result *r)
     rectangle(lab_iround(d->v[0]), lab_sy(by, d->v[3]), lab_iround(d->v[2]), lab_sy(by, d->v[1]));
     lab_label(lab_iround(d->v[0]), lab_sy(by, d->v[1]) + 6, YELLOW, "viewport (%g,%g)-(%g,%g)", d->v[0], d->v[1],
               d->v[2], d->v[3]);
-    lab_poly(0, by, d->n, d->out, LIGHTGREEN);
-    lab_label(8, 440, LIGHTGRAY, "sx = %.4f  sy = %.4f", d->sx, d->sy);
-    lab_label(8, 452, LIGHTGRAY, "xv = xvmin + (xw - xwmin) sx,  yv = yvmin + (yw - ywmin) sy");
+    if (k == d->n - 1)
+        lab_poly(0, by, d->n, d->out, LIGHTGREEN);
+    else {
+        setcolor(LIGHTGREEN);
+        for (int i = 0; i < k; i++)
+            line(lab_sx(0, d->out[2 * i]), lab_sy(by, d->out[2 * i + 1]), lab_sx(0, d->out[2 * i + 2]),
+                 lab_sy(by, d->out[2 * i + 3]));
+    }
+    setcolor(LIGHTRED);
+    circle(lab_sx(ox, wx[2 * k]), lab_sy(oy, wx[2 * k + 1]), 4);
+    circle(lab_sx(0, d->out[2 * k]), lab_sy(by, d->out[2 * k + 1]), 4);
+    char legend[96];
+    snprintf(legend, sizeof legend, "sx = %.4f  sy = %.4f; red: point %c in both", d->sx, d->sy, 'A' + k % 26);
+    lab_step_view(r, k, legend);
+}
+
+static void draw(const struct lab_args *a, const struct lab_result *r)
+{
+    const struct wv *d = r->data;
+    draw_step(a, r, d->n - 1);
 }
 
 static const struct lab_qa pre[] = {
@@ -125,4 +147,5 @@ const struct lab_module lab_module_window_viewport = {
     .nparams = sizeof params / sizeof params[0],
     .compute = compute,
     .draw = draw,
+    .draw_step = draw_step,
 };

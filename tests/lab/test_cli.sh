@@ -55,6 +55,27 @@ check "compare" 0 "$B" compare dda-line --x1 0 --y1 0 --x2 9 --y2 4 --out "$T/c.
 has "compare" "$T/out" "differ"
 check "compare counts pixels once" 0 "$B" compare polar-circle --r 10 --out "$T/pc.png"
 has "compare counts pixels once" "$T/out" "polar-circle: 56 pixels (72 plot calls), midpoint-circle: 56 pixels (64 plot calls), 0 differ"
+check "step clipping" 0 "$B" run cohen-sutherland --step 1 --out "$T/cs1.png"
+check "step nothing" 2 "$B" run fill-styles --step 0 --out "$T/fs.png"
+has "step nothing" "$T/err" "bgilab fill-styles: this experiment has nothing to step"
+check "step past the end" 2 "$B" run bresenham-line --step 5 --out "$T/bl5.png"
+has "step past the end" "$T/err" "--step 5: these parameters give steps 0..4"
+check "help says steps" 0 "$B" run liang-barsky --help
+has "help says steps" "$T/out" "--step K (the scene at step K"
+check "help says no steps" 0 "$B" run color-models --help
+has "help says no steps" "$T/out" "nothing to step"
+# Every experiment either steps or says it has nothing to step.
+"$B" list | while read -r num name rest; do
+    "$B" run "$name" --step 0 --out "$T/step0.png" >"$T/so" 2>"$T/se"; st=$?
+    if [ "$st" != 0 ] && ! grep -q "nothing to step" "$T/se"; then
+        echo "FAIL: $name --step 0: exit $st"; cat "$T/se"; echo fail >"$T/stepfail"
+    fi
+done
+[ -f "$T/stepfail" ] && fail=1
+check "figures trace left-aligns calls" 0 "$B" run figures --trace
+if ! grep -qx "line(150, 50, 200, 100)" "$T/out"; then # right-aligned, it had blanks before it
+    echo "FAIL: figures trace: calls not left-aligned"; cat "$T/out"; fail=1
+fi
 check "gallery" 0 "$B" gallery "$T/gallery"
 n=$(ls "$T/gallery" | wc -l)
 if [ "$n" -lt 19 ]; then echo "FAIL: gallery has $n files"; fail=1; fi

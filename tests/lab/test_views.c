@@ -269,11 +269,74 @@ static void rendered(void)
     unsetenv("BGI_SIZE");
 }
 
+/* Every experiment steps, or has nothing to step (and so refuses --step);
+ * a step view names that step's values in yellow above the footer. */
+static void every_experiment_steps(void)
+{
+    static const char *const still[] = { "fill-styles", "color-models", "animation", "image-ops", NULL };
+    for (int wi = 0; wi < 3; wi += 2) {
+        char size[32];
+        snprintf(size, sizeof size, "%dx%d", sizes[wi][0], sizes[wi][1]);
+        setenv("BGI_SIZE", size, 1);
+        int gd = DETECT, gm = 0;
+        initgraph(&gd, &gm, "");
+        CHECK(graphresult() == grOk);
+        struct lab_frame f;
+        lab_frame_current(&f);
+        for (int i = 0; i < lab_module_count(); i++) {
+            const struct lab_module *m = lab_module_at(i);
+            struct lab_result r;
+            CHECK(run_module(&r, m->name, NULL) == 0);
+            int n = lab_steps(m, &r), is_still = 0;
+            for (int j = 0; still[j]; j++)
+                is_still |= !strcmp(still[j], m->name);
+            CHECK_MSG(is_still ? n == 0 : n > 1 || (n == 1 && m->draw_step), "%s: %d steps", m->name, n);
+            for (int k = 0; k < n && m->draw_step; k++) {
+                struct lab_args a;
+                lab_args_defaults(m, &a);
+                graphdefaults();
+                cleardevice();
+                m->draw_step(&a, &r, k);
+                int yellow = 0;
+                for (int y = f.bottom - 3 * f.lh; y < f.bottom; y++)
+                    for (int x = 0; x < f.w; x++)
+                        yellow += getpixel(x, y) == YELLOW;
+                CHECK_MSG(yellow > 0, "%s at %s: step %d names nothing above the footer", m->name, size, k);
+            }
+            lab_result_free(&r);
+        }
+        closegraph();
+    }
+    unsetenv("BGI_SIZE");
+    struct lab_result r;
+    /* Cohen-Sutherland's first iteration is P1 0101 moved to the bottom edge;
+     * Liang-Barsky's second step is the right edge, u2 = 0.8125. */
+    CHECK(run_module(&r, "cohen-sutherland", NULL) == 0);
+    CHECK(lab_steps(lab_find("cohen-sutherland"), &r) == 4);
+    for (int i = 0; i < r.trace.n; i++)
+        if (r.trace.lines[i].kind == LAB_ROW && r.trace.lines[i].step == 0)
+            CHECK(strstr(r.trace.lines[i].text, "|0101|") && strstr(r.trace.lines[i].text, "meets bottom"));
+    lab_result_free(&r);
+    CHECK(run_module(&r, "liang-barsky", NULL) == 0);
+    for (int i = 0; i < r.trace.n; i++)
+        if (r.trace.lines[i].kind == LAB_ROW && r.trace.lines[i].step == 1)
+            CHECK(strstr(r.trace.lines[i].text, "right") && strstr(r.trace.lines[i].text, "0.8125"));
+    lab_result_free(&r);
+    /* transform2d's rotation about a pivot: T(-p), R, T(p), then M. */
+    CHECK(run_module(&r, "transform2d", NULL) == 0);
+    CHECK(lab_steps(lab_find("transform2d"), &r) == 4);
+    lab_result_free(&r);
+    CHECK(run_module(&r, "transform3d", NULL) == 0);
+    CHECK(lab_steps(lab_find("transform3d"), &r) == 7); /* S Rx Ry Rz T, M, projection */
+    lab_result_free(&r);
+}
+
 int main(void)
 {
     setenv("BGI_BACKEND", "memory", 1);
     nothing_cut();
     named_defects();
     rendered();
+    every_experiment_steps();
     return check_done("test_views");
 }

@@ -52,7 +52,11 @@ static const struct lab_qa pre[] = {
       "Both step x and choose between y and y-1 with an integer parameter. Bresenham's compares "
       "the squared-distance errors of the two candidate pixels (d0 = 3 - 2r, increments 4x+6 and "
       "4(x-y)+10); the midpoint algorithm tests whether the midpoint between them is inside the "
-      "circle (p0 = 1 - r, increments 2x+3 and 2(x-y)+5). They almost always choose the same pixels." },
+      "circle (p0 = 1 - r, increments 2x+3 and 2(x-y)+5). With these start values they always choose "
+      "the same pixels: d0 = 3 - 2r = 2 p0 + 1, and each increment of d is twice that of p "
+      "(4x+6 = 2(2x+3), 4(x-y)+10 = 2(2(x-y)+5)), so d = 2p + 1 at every step. p is an integer, "
+      "so d < 0 exactly when p < 0: the two tests agree every time (bgilab compare finds no "
+      "difference for any radius)." },
     { "What is the symmetry concept of a circle?",
       "A circle centred at the origin is symmetric about both axes and both diagonals: (x,y) on it "
       "gives (+-x,+-y) and (+-y,+-x). Computing one octant (45 degrees) gives all eight." },

@@ -79,8 +79,12 @@ static int compute(const struct lab_args *a, struct lab_result *r)
 static const struct lab_qa pre[] = {
     { "How does Bresenham's ellipse differ from the midpoint ellipse?",
       "Both step one quadrant in two regions. Bresenham's picks the candidate with the smaller "
-      "error |f| (sign of the sum of both errors); the midpoint method tests f at the midpoint "
-      "between them. The pixels rarely differ; compare them with bgilab compare." },
+      "residual |f|, f = ry^2 x^2 + rx^2 y^2 - rx^2 ry^2 (the sign of the sum of both f's); the "
+      "midpoint method tests the sign of f at the midpoint between them. For an ellipse |f| is "
+      "not proportional to the distance from the curve (it grows faster along the longer axis), "
+      "so the smaller |f| is not always the nearer pixel, and the two tests disagree often: for "
+      "semi-axes 1..20 in 82 of the 400 pairs, e.g. rx 13, ry 4 gives 12 different pixels "
+      "(bgilab compare bresenham-ellipse midpoint-ellipse --rx 13 --ry 4)." },
     { NULL, NULL }
 };
 static const struct lab_qa post[] = {
@@ -94,7 +98,8 @@ const struct lab_module lab_module_bresenham_ellipse = {
     .name = "bresenham-ellipse",
     .number = "S2",
     .title = "Bresenham's ellipse algorithm (syllabus)",
-    .aim = "Draw an ellipse choosing, at each step, the candidate pixel nearest the curve.",
+    .aim = "Draw an ellipse choosing, at each step, the candidate pixel with the smaller |f(x, y)| "
+           "(the residual of the ellipse equation, not the distance to the curve).",
     .method = "Region 1 (x steps while ry^2 x < rx^2 y): d = f(x+1,y) + f(x+1,y-1), d < 0 keeps y. "
               "Region 2 (y steps to 0): e = f(x,y-1) + f(x+1,y-1), e > 0 keeps x. Plot 4 symmetric points.",
     .pre = pre,

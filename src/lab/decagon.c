@@ -93,9 +93,12 @@ static const struct lab_qa pre[] = {
       "metal, molecules), modelled by density functions (e.g. Gaussian bumps) summed and drawn "
       "where the total reaches a threshold." },
     { "Can reflection be done in 3 dimensions?",
-      "Yes: about a plane (e.g. the xy plane: z' = -z), an axis or a point, each a 4x4 matrix "
-      "like the 2D ones; reflection about a plane is a 180 degree rotation through 4D, which is "
-      "why it reverses handedness." },
+      "Yes, each a 4x4 matrix like the 2D ones. About a plane: the xy plane gives z' = -z "
+      "(diag(1, 1, -1, 1)); about an axis: the x axis gives y' = -y, z' = -z; about the origin: "
+      "all three signs change. A reflection about a plane (or the origin) has determinant -1: it "
+      "turns a right-handed object into its mirror image, which no 3D rotation (determinant +1) "
+      "can do. Reflection about an axis has determinant +1: it is the 180 degree rotation about "
+      "that axis." },
     { NULL, NULL }
 };
 static const struct lab_qa post[] = {

@@ -49,8 +49,10 @@ static const struct lab_qa pre[] = {
     { "Compare Bresenham's circle drawing and the midpoint circle algorithm.",
       "Same structure (one octant, x steps, y stays or drops, integers only). Midpoint tests the "
       "sign of the circle function at the midpoint between the candidates (p0 = 1 - r); "
-      "Bresenham's sums the errors of both candidates (d0 = 3 - 2r). The midpoint form "
-      "generalises directly to ellipses and other conics." },
+      "Bresenham's sums the errors of both candidates (d0 = 3 - 2r). Here d = 2p + 1 at every "
+      "step (d0 = 2 p0 + 1 and d's increments are twice p's), and p is an integer, so d < 0 "
+      "exactly when p < 0: both choose the same pixels for every radius. The midpoint form "
+      "generalises directly to ellipses and other conics, where the two no longer agree." },
     { "What is the application of circle generating algorithms?",
       "Circles and arcs in every 2D graphics library, CAD, plotters, fonts, pie charts, games." },
     { NULL, NULL }
@@ -61,8 +63,9 @@ static const struct lab_qa post[] = {
       "step of an incremental algorithm; it is updated by simple additions instead of being "
       "recomputed from the equation." },
     { "Why is the midpoint circle algorithm so called?",
-      "Because it evaluates the circle function at the midpoint between the two candidate pixels "
-      "to decide which of them is nearer the circle." },
+      "Because it evaluates the circle function at the midpoint between the two candidate pixels: "
+      "its sign says on which side of the circle the midpoint lies, and so which candidate the "
+      "circle passes closer to." },
     { NULL, NULL }
 };
 

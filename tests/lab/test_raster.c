@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "check.h"
+#include "views.h"
 
 static char buf[8][32];
 static const char *kv(int i, const char *k, long v)
@@ -305,8 +306,48 @@ static void ellipse_properties(void)
         }
 }
 
+/* What the help text says about the two circle and the two ellipse
+ * algorithms (experiments 5/6 and S2), checked. */
+static void help_claims(void)
+{
+    struct lab_result a, b;
+    for (int r = 0; r <= 150; r++) {
+        char rv[16];
+        snprintf(rv, sizeof rv, "r=%d", r);
+        CHECK(run_module(&a, "bresenham-circle", rv, NULL) == 0);
+        CHECK(run_module(&b, "midpoint-circle", rv, NULL) == 0);
+        CHECK_MSG(lab_compare_count(&a, &b) == 0, "r %d: %d pixels differ", r, lab_compare_count(&a, &b));
+        /* d = 2p + 1 on every row */
+        for (int k = 0; k < lab_trace_rows(&a.trace); k++) {
+            char d[32], p[32];
+            lab_trace_cell(&a.trace, k, 3, d, sizeof d);
+            lab_trace_cell(&b.trace, k, 3, p, sizeof p);
+            CHECK_MSG(atol(d) == 2 * atol(p) + 1, "r %d row %d: d %s, p %s", r, k, d, p);
+        }
+        lab_result_free(&a);
+        lab_result_free(&b);
+    }
+    int differ = 0;
+    for (int rx = 1; rx <= 20; rx++)
+        for (int ry = 1; ry <= 20; ry++) {
+            char x[16], y[16];
+            snprintf(x, sizeof x, "rx=%d", rx);
+            snprintf(y, sizeof y, "ry=%d", ry);
+            CHECK(run_module(&a, "bresenham-ellipse", x, y, NULL) == 0);
+            CHECK(run_module(&b, "midpoint-ellipse", x, y, NULL) == 0);
+            int n = lab_compare_count(&a, &b);
+            differ += n > 0;
+            if (rx == 13 && ry == 4)
+                CHECK_MSG(n == 12, "rx 13 ry 4: %d differ", n);
+            lab_result_free(&a);
+            lab_result_free(&b);
+        }
+    CHECK_MSG(differ == 82, "%d of 400 ellipses differ", differ);
+}
+
 int main(void)
 {
+    help_claims();
     worked_examples();
     line_properties();
     circle_examples();

@@ -90,5 +90,23 @@ int main(void)
     CHECK(strstr(out, "6 | 6.000 | 6.000 |      6 |      6") != NULL);
     free(out);
     lab_result_free(&r);
+    /* Help text: no claims the lab showed wrong, the README's build command. */
+    static const char *const wrong[] = { "almost always", "rarely differ", "through 4D", "-lbarebgi",
+                                         "pixel nearest the curve", NULL };
+    for (int i = 0; i < lab_module_count(); i++) {
+        const struct lab_module *m = lab_module_at(i);
+        const struct lab_qa *lists[2] = { m->pre, m->post };
+        for (int w = 0; wrong[w]; w++) {
+            CHECK_MSG(!strstr(m->aim, wrong[w]) && !strstr(m->method, wrong[w]), "%s: '%s'", m->name, wrong[w]);
+            for (int l = 0; l < 2; l++)
+                for (int q = 0; lists[l] && lists[l][q].q; q++)
+                    CHECK_MSG(!strstr(lists[l][q].a, wrong[w]), "%s: '%s' in '%s'", m->name, wrong[w],
+                              lists[l][q].a);
+        }
+    }
+    CHECK(strstr(lab_find("bresenham-circle")->pre[0].a, "d = 2p + 1") != NULL);
+    CHECK(strstr(lab_find("midpoint-circle")->pre[0].a, "d = 2p + 1") != NULL);
+    CHECK(strstr(lab_find("bresenham-ellipse")->pre[0].a, "82 of the 400") != NULL);
+    CHECK(strstr(lab_find("figures")->post[1].a, "pkg-config --cflags --libs barebgi") != NULL);
     return check_done("test_registry");
 }

@@ -50,6 +50,9 @@ void lab_draw_window(double xmin, double ymin, double xmax, double ymax, int ox,
  * room for the region codes) fits it; sets *ox, *oy. Draws the caption. */
 void lab_clip_scene(const struct lab_module *m, const struct lab_result *r, int k, const char *legend,
                     double xmin, double ymin, double xmax, double ymax, int *ox, int *oy);
+/* lab_clip_line_scene - the same for a line clipper: the window and both end points. */
+void lab_clip_line_scene(const struct lab_module *m, const struct lab_result *r, int k, const char *legend,
+                         const struct lab_clip_line *c, int *ox, int *oy);
 /* lab_draw_window_edge - window edge e (0 left, 1 right, 2 bottom, 3 top) in colour, thick. */
 void lab_draw_window_edge(double xmin, double ymin, double xmax, double ymax, int ox, int oy, int e,
                           int color);

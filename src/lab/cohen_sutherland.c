@@ -191,6 +191,19 @@ void lab_clip_scene(const struct lab_module *m, const struct lab_result *r, int 
     settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale); /* the scene's labels */
 }
 
+void lab_clip_line_scene(const struct lab_module *m, const struct lab_result *r, int k, const char *legend,
+                         const struct lab_clip_line *c, int *ox, int *oy)
+{
+    double box[4] = { c->xmin, c->ymin, c->xmax, c->ymax };
+    const double ends[4] = { c->x1, c->y1, c->x2, c->y2 };
+    for (int i = 0; i < 4; i += 2)
+        for (int e = 0; e < 2; e++) {
+            if (ends[i + e] < box[e]) box[e] = ends[i + e];
+            if (ends[i + e] > box[2 + e]) box[2 + e] = ends[i + e];
+        }
+    lab_clip_scene(m, r, k, legend, box[0], box[1], box[2], box[3], ox, oy);
+}
+
 /* Do two labels (top left corners, 8 pixels high) overlap? */
 static int overlap(int ax, int ay, int aw, int bx, int by, int bw, int u)
 {
@@ -207,15 +220,8 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
         k = c->niter - 1;
     const struct lab_clip_iter *it = &c->it[k];
     static const char legend[] = "dashed: the line; white: the segment now; yellow: this step";
-    double bx[4] = { c->xmin, c->ymin, c->xmax, c->ymax };
-    const double px[4] = { c->x1, c->y1, c->x2, c->y2 };
-    for (int i = 0; i < 4; i += 2)
-        for (int e = 0; e < 2; e++) {
-            if (px[i + e] < bx[e]) bx[e] = px[i + e];
-            if (px[i + e] > bx[2 + e]) bx[2 + e] = px[i + e];
-        }
     int ox, oy;
-    lab_clip_scene(a->module, r, k, legend, bx[0], bx[1], bx[2], bx[3], &ox, &oy);
+    lab_clip_line_scene(a->module, r, k, legend, c, &ox, &oy);
     lab_draw_window(c->xmin, c->ymin, c->xmax, c->ymax, ox, oy);
     /* The end point labels first, so the region codes can keep clear of them. */
     struct lab_frame f;

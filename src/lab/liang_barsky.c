@@ -103,15 +103,8 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
         k = c->niter - 1;
     const struct lab_clip_iter *it = &c->it[k];
     static const char legend[] = "P(u) = P1 + u (P2 - P1); visible for u1 <= u <= u2";
-    double box[4] = { c->xmin, c->ymin, c->xmax, c->ymax };
-    const double ends[4] = { c->x1, c->y1, c->x2, c->y2 };
-    for (int i = 0; i < 4; i += 2)
-        for (int e = 0; e < 2; e++) {
-            if (ends[i + e] < box[e]) box[e] = ends[i + e];
-            if (ends[i + e] > box[2 + e]) box[2 + e] = ends[i + e];
-        }
     int ox, oy;
-    lab_clip_scene(a->module, r, k, legend, box[0], box[1], box[2], box[3], &ox, &oy);
+    lab_clip_line_scene(a->module, r, k, legend, c, &ox, &oy);
     double dx = c->x2 - c->x1, dy = c->y2 - c->y1;
     struct lab_frame f;
     lab_frame_current(&f);

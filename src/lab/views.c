@@ -358,6 +358,16 @@ static int label_step(double cell, int need)
     return 100000000;
 }
 
+/* A panel width: want, at most most (but at least least), and no wider than a line. */
+static int panel_chars(int want, int least, int most)
+{
+    if (want > most)
+        want = most;
+    if (want < least)
+        want = least;
+    return want < LAB_PANEL_TEXT - 1 ? want : LAB_PANEL_TEXT - 1;
+}
+
 /* Places the lines of tl in v's panel rectangle; when they do not fit, the
  * current (last yellow) line stays in view, about two thirds down, with its
  * table's header on top. */
@@ -435,13 +445,7 @@ void lab_view_layout(struct lab_view *v, const struct lab_frame *f, const struct
     int chars = table_w;
     if (note_w > chars)
         chars = note_w < soft ? note_w : (soft > chars ? soft : chars);
-    if (chars > hard)
-        chars = hard;
-    if (chars < 16)
-        chars = 16;
-    if (chars > LAB_PANEL_TEXT - 1)
-        chars = LAB_PANEL_TEXT - 1;
-    v->chars = chars;
+    v->chars = chars = panel_chars(chars, 16, hard);
     v->panel_r = f->w - margin;
     v->panel_l = v->panel_r - chars * f->cw;
     v->panel_t = f->top + 4 * f->scale;
@@ -498,14 +502,7 @@ void lab_panel_layout(struct lab_view *v, const struct lab_frame *f, const struc
     v->current = -1;
     int table_w, note_w, room = (rt - l) / f->cw;
     trace_measure(&r->trace, &table_w, &note_w);
-    int chars = table_w > note_w ? table_w : note_w;
-    if (chars > room)
-        chars = room;
-    if (chars < 1)
-        chars = 1;
-    if (chars > LAB_PANEL_TEXT - 1)
-        chars = LAB_PANEL_TEXT - 1;
-    v->chars = chars;
+    int chars = v->chars = panel_chars(table_w > note_w ? table_w : note_w, 1, room);
     v->panel_l = l;
     v->panel_r = l + chars * f->cw;
     v->panel_t = t;

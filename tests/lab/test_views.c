@@ -220,18 +220,24 @@ static void named_defects(void)
     lab_result_free(&r);
 }
 
+/* Opens the memory backend at sizes[wi] ("WxH" into size). */
+static void open_canvas(int wi, char *size, size_t len)
+{
+    snprintf(size, len, "%dx%d", sizes[wi][0], sizes[wi][1]);
+    setenv("BGI_SIZE", size, 1);
+    int gd = DETECT, gm = 0;
+    initgraph(&gd, &gm, "");
+    CHECK(graphresult() == grOk);
+    CHECK(getmaxx() + 1 == sizes[wi][0] && getmaxy() + 1 == sizes[wi][1]);
+}
+
 /* Rendered on the memory backend: labels under the margin columns, the
  * current row drawn in yellow above the footer. */
 static void rendered(void)
 {
     for (int wi = 0; wi < 3; wi++) {
         char size[32];
-        snprintf(size, sizeof size, "%dx%d", sizes[wi][0], sizes[wi][1]);
-        setenv("BGI_SIZE", size, 1);
-        int gd = DETECT, gm = 0;
-        initgraph(&gd, &gm, "");
-        CHECK(graphresult() == grOk);
-        CHECK(getmaxx() + 1 == sizes[wi][0] && getmaxy() + 1 == sizes[wi][1]);
+        open_canvas(wi, size, sizeof size);
         struct lab_result r;
         CHECK(run_module(&r, "bresenham-line", NULL) == 0);
         cleardevice();
@@ -276,11 +282,7 @@ static void every_experiment_steps(void)
     static const char *const still[] = { "fill-styles", "color-models", "animation", "image-ops", NULL };
     for (int wi = 0; wi < 3; wi += 2) {
         char size[32];
-        snprintf(size, sizeof size, "%dx%d", sizes[wi][0], sizes[wi][1]);
-        setenv("BGI_SIZE", size, 1);
-        int gd = DETECT, gm = 0;
-        initgraph(&gd, &gm, "");
-        CHECK(graphresult() == grOk);
+        open_canvas(wi, size, sizeof size);
         struct lab_frame f;
         lab_frame_current(&f);
         for (int i = 0; i < lab_module_count(); i++) {

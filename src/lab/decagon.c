@@ -52,7 +52,8 @@ static int compute(const struct lab_args *a, struct lab_result *r)
             lab_cos_sin(st + 36.0 * k, &c, &s);
             d->pts[2 * k] = lab_iround(xc + rad * c);
             d->pts[2 * k + 1] = lab_iround(yc - rad * s);
-            lab_trace_row(t, "%d|%g|%d|%d", k, st + 36.0 * k, d->pts[2 * k], d->pts[2 * k + 1]);
+            double ang = fmod(st + 36.0 * k, 360); /* the same direction, as a student writes it */
+            lab_trace_row(t, "%d|%g|%d|%d", k, ang < 0 ? ang + 360 : ang, d->pts[2 * k], d->pts[2 * k + 1]);
         }
     }
     d->pts[20] = d->pts[0];
@@ -71,14 +72,36 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
     snprintf(legend, sizeof legend, "%s decagon: drawpoly through 10 vertices and back to the first",
              lab_choice_word(a, "kind"));
     lab_caption(a->module);
+    /* Placed and zoomed by the decagon's extent. */
+    double box[4] = { d->pts[0], d->pts[1], d->pts[0], d->pts[1] };
+    for (int i = 1; i < 10; i++)
+        for (int e = 0; e < 2; e++) {
+            if (d->pts[2 * i + e] < box[e]) box[e] = d->pts[2 * i + e];
+            if (d->pts[2 * i + e] > box[e + 2]) box[e + 2] = d->pts[2 * i + e];
+        }
+    int l, t, rt, b;
+    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+    struct lab_frame f;
+    lab_frame_current(&f);
+    struct lab_screen_map m;
+    lab_screen_fit(&m, box[0] - 8, box[1] - 14, box[2] + 16, box[3] + 8, l, t - f.lh, rt, b + f.lh, f.scale);
+    int pts[22];
+    for (int i = 0; i < 11; i++) {
+        pts[2 * i] = lab_mx(&m, d->pts[2 * i]);
+        pts[2 * i + 1] = lab_my(&m, d->pts[2 * i + 1]);
+    }
     setcolor(YELLOW);
-    drawpoly(k == 9 ? 11 : k + 1, d->pts);
+    drawpoly(k == 9 ? 11 : k + 1, pts);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
     for (int i = 0; i <= k; i++)
-        lab_label(d->pts[2 * i] + 4, d->pts[2 * i + 1] - 10, i == k && k < 9 ? YELLOW : LIGHTGRAY, "%d", i);
+        lab_label(pts[2 * i] + 4 * f.scale, pts[2 * i + 1] - 10 * f.scale, i == k && k < 9 ? YELLOW : LIGHTGRAY,
+                  "%d", i);
     if (k < 9) {
         setcolor(LIGHTRED);
-        circle(d->pts[2 * k], d->pts[2 * k + 1], 4);
+        circle(pts[2 * k], pts[2 * k + 1], 4 * f.scale);
     }
+    if (m.zoom < 1)
+        lab_scene_zoomed(m.zoom, l, t - 2 * f.lh);
     lab_step_view(r, k, legend);
 }
 

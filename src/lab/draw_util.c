@@ -89,3 +89,35 @@ void lab_poly(int ox, int oy, int n, const double *xy, int color)
              lab_sy(oy, xy[2 * j + 1]));
     }
 }
+
+void lab_screen_fit(struct lab_screen_map *m, double x0, double y0, double x1, double y1, int l, int t, int r,
+                    int b, double max_zoom)
+{
+    double w = x1 - x0 > 1 ? x1 - x0 : 1, h = y1 - y0 > 1 ? y1 - y0 : 1;
+    double z = (r - l) / w < (b - t) / h ? (r - l) / w : (b - t) / h;
+    if (z > max_zoom)
+        z = max_zoom;
+    if (z < 1e-3)
+        z = 1e-3;
+    m->zoom = z;
+    m->x0 = x0;
+    m->y0 = y0;
+    m->ox = (l + r) / 2.0 - z * w / 2;
+    m->oy = (t + b) / 2.0 - z * h / 2;
+}
+
+int lab_mx(const struct lab_screen_map *m, double x)
+{
+    return lab_iround(m->ox + m->zoom * (x - m->x0));
+}
+
+int lab_my(const struct lab_screen_map *m, double y)
+{
+    return lab_iround(m->oy + m->zoom * (y - m->y0));
+}
+
+int lab_mlen(const struct lab_screen_map *m, double len)
+{
+    int v = lab_iround(m->zoom * len);
+    return len > 0 && v < 1 ? 1 : v;
+}

@@ -148,8 +148,8 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     return 0;
 }
 
-/* Step k: calls 0..k made, call k in yellow (the figure is in the
- * manual's screen coordinates, 640x480, so it is drawn as they say). */
+/* Step k: calls 0..k made, call k in yellow; the figure (the manual's
+ * screen coordinates) is placed and zoomed to fit the canvas's scene area. */
 static void draw_step(const struct lab_args *a, const struct lab_result *r, int k)
 {
     const struct figure *f = r->data;
@@ -159,18 +159,45 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
     snprintf(legend, sizeof legend, "%s: %d calls of line, circle, arc, ellipse, rectangle; yellow: call %d",
              lab_choice_word(a, "figure"), f->n, k);
     lab_caption(a->module);
+    /* Placed and zoomed by the figure's extent (its calls' bounding boxes). */
+    double box[4] = { 1e9, 1e9, -1e9, -1e9 };
+    for (int i = 0; i < f->n; i++) {
+        const struct prim *p = &f->p[i];
+        double bx[4];
+        if (p->kind == P_LINE || p->kind == P_RECT)
+            bx[0] = p->v[0], bx[1] = p->v[1], bx[2] = p->v[2], bx[3] = p->v[3];
+        else {
+            double rx = p->kind == P_ELLIPSE ? p->v[4] : p->kind == P_ARC ? p->v[4] : p->v[2];
+            double ry = p->kind == P_ELLIPSE ? p->v[5] : rx;
+            bx[0] = p->v[0] - rx, bx[1] = p->v[1] - ry, bx[2] = p->v[0] + rx, bx[3] = p->v[1] + ry;
+        }
+        for (int e = 0; e < 2; e++) {
+            double lo = bx[e] < bx[e + 2] ? bx[e] : bx[e + 2], hi = bx[e] < bx[e + 2] ? bx[e + 2] : bx[e];
+            if (lo < box[e]) box[e] = lo;
+            if (hi > box[e + 2]) box[e + 2] = hi;
+        }
+    }
+    int l, t, rt, b;
+    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+    struct lab_frame fr;
+    lab_frame_current(&fr);
+    struct lab_screen_map m;
+    lab_screen_fit(&m, box[0] - 4, box[1] - 4, box[2] + 4, box[3] + 4, l, t - fr.lh, rt, b + fr.lh, fr.scale);
     for (int i = 0; i <= k; i++) {
         const struct prim *p = &f->p[i];
         setcolor(i == k && k < f->n - 1 ? YELLOW : p->color);
         setlinestyle(SOLID_LINE, 0, i == k && k < f->n - 1 ? THICK_WIDTH : NORM_WIDTH);
+        int x = lab_mx(&m, p->v[0]), y = lab_my(&m, p->v[1]);
         switch (p->kind) {
-        case P_LINE: line(p->v[0], p->v[1], p->v[2], p->v[3]); break;
-        case P_CIRCLE: circle(p->v[0], p->v[1], p->v[2]); break;
-        case P_ARC: arc(p->v[0], p->v[1], p->v[2], p->v[3], p->v[4]); break;
-        case P_ELLIPSE: ellipse(p->v[0], p->v[1], p->v[2], p->v[3], p->v[4], p->v[5]); break;
-        case P_RECT: rectangle(p->v[0], p->v[1], p->v[2], p->v[3]); break;
+        case P_LINE: line(x, y, lab_mx(&m, p->v[2]), lab_my(&m, p->v[3])); break;
+        case P_CIRCLE: circle(x, y, lab_mlen(&m, p->v[2])); break;
+        case P_ARC: arc(x, y, p->v[2], p->v[3], lab_mlen(&m, p->v[4])); break;
+        case P_ELLIPSE: ellipse(x, y, p->v[2], p->v[3], lab_mlen(&m, p->v[4]), lab_mlen(&m, p->v[5])); break;
+        case P_RECT: rectangle(x, y, lab_mx(&m, p->v[2]), lab_my(&m, p->v[3])); break;
         }
     }
+    if (m.zoom < 1)
+        lab_scene_zoomed(m.zoom, l, t - 2 * fr.lh);
     setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
     lab_step_view(r, k, legend);
 }

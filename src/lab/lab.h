@@ -254,6 +254,17 @@ int lab_sy(int oy, double y);
  * Returns the zoom (< 1: zoomed out, which the scene says). */
 double lab_scene_fit(double xmin, double ymin, double xmax, double ymax, int l, int t, int r, int b,
                      double max_zoom, int *ox, int *oy);
+/* Scenes in the manual's screen coordinates (x right, y down: figures, the
+ * decagon), fitted into a part of a canvas of any size: the box x0..x1,
+ * y0..y1 is zoomed (at most max_zoom) and centred in l..r, t..b. */
+struct lab_screen_map {
+    double zoom, ox, oy, x0, y0;
+};
+void lab_screen_fit(struct lab_screen_map *m, double x0, double y0, double x1, double y1, int l, int t, int r,
+                    int b, double max_zoom);
+int lab_mx(const struct lab_screen_map *m, double x);
+int lab_my(const struct lab_screen_map *m, double y);
+int lab_mlen(const struct lab_screen_map *m, double len); /* a radius, at least 1 if len > 0 */
 /* lab_poly - closed outline through n points xy (math coordinates) in colour. */
 void lab_poly(int ox, int oy, int n, const double *xy, int color);
 /* lab_iround - nearest integer, halves away from zero, saturated to int range. */

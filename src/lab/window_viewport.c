@@ -79,39 +79,51 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
     const struct wv *d = r->data;
     if (k >= d->n)
         k = d->n - 1;
-    lab_caption(a->module);
-    /* The world on the left: window scaled to fit 300 x 300 at (20, 60). */
-    double ww = d->w[2] - d->w[0], wh = d->w[3] - d->w[1];
-    double zoom = 280.0 / (ww > wh ? ww : wh);
-    int ox = 30, oy = 380;
-    double wx[2 * LAB_MAX_POINTS];
-    for (int i = 0; i < d->n; i++) {
-        wx[2 * i] = (d->in[2 * i] - d->w[0]) * zoom;
-        wx[2 * i + 1] = (d->in[2 * i + 1] - d->w[1]) * zoom;
-    }
-    setcolor(WHITE);
-    rectangle(ox, lab_sy(oy, wh * zoom), lab_sx(ox, ww * zoom), oy);
-    lab_label(ox, oy + 6, WHITE, "window (%g,%g)-(%g,%g)", d->w[0], d->w[1], d->w[2], d->w[3]);
-    lab_poly(ox, oy, d->n, wx, LIGHTCYAN);
-    /* The screen on the right: the viewport as given (y measured up from the bottom). */
-    int by = getmaxy();
-    setcolor(YELLOW);
-    rectangle(lab_iround(d->v[0]), lab_sy(by, d->v[3]), lab_iround(d->v[2]), lab_sy(by, d->v[1]));
-    lab_label(lab_iround(d->v[0]), lab_sy(by, d->v[1]) + 6, YELLOW, "viewport (%g,%g)-(%g,%g)", d->v[0], d->v[1],
-              d->v[2], d->v[3]);
-    if (k == d->n - 1)
-        lab_poly(0, by, d->n, d->out, LIGHTGREEN);
-    else {
-        setcolor(LIGHTGREEN);
-        for (int i = 0; i < k; i++)
-            line(lab_sx(0, d->out[2 * i]), lab_sy(by, d->out[2 * i + 1]), lab_sx(0, d->out[2 * i + 2]),
-                 lab_sy(by, d->out[2 * i + 3]));
-    }
-    setcolor(LIGHTRED);
-    circle(lab_sx(ox, wx[2 * k]), lab_sy(oy, wx[2 * k + 1]), 4);
-    circle(lab_sx(0, d->out[2 * k]), lab_sy(by, d->out[2 * k + 1]), 4);
     char legend[96];
     snprintf(legend, sizeof legend, "sx = %.4f  sy = %.4f; red: point %c in both", d->sx, d->sy, 'A' + k % 26);
+    lab_caption(a->module);
+    /* The 640x480 layout (the viewport is in its screen coordinates), fitted
+     * to the canvas's scene area. */
+    int l, t, rt, b;
+    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+    struct lab_frame f;
+    lab_frame_current(&f);
+    struct lab_screen_map m;
+    lab_screen_fit(&m, 0, 40, 640, 480, l, t - f.lh, rt, b + f.lh, f.scale);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
+    /* The world on the left: the window scaled to 280 x 280 at (30, 100). */
+    double ww = d->w[2] - d->w[0], wh = d->w[3] - d->w[1];
+    double zoom = 280.0 / (ww > wh ? ww : wh);
+    int wpx[2 * LAB_MAX_POINTS], vpx[2 * LAB_MAX_POINTS];
+    for (int i = 0; i < d->n; i++) {
+        wpx[2 * i] = lab_mx(&m, 30 + (d->in[2 * i] - d->w[0]) * zoom);
+        wpx[2 * i + 1] = lab_my(&m, 380 - (d->in[2 * i + 1] - d->w[1]) * zoom);
+        vpx[2 * i] = lab_mx(&m, d->out[2 * i]);
+        vpx[2 * i + 1] = lab_my(&m, 479 - d->out[2 * i + 1]);
+    }
+    setcolor(WHITE);
+    rectangle(lab_mx(&m, 30), lab_my(&m, 380 - wh * zoom), lab_mx(&m, 30 + ww * zoom), lab_my(&m, 380));
+    lab_label(lab_mx(&m, 30), lab_my(&m, 380) + 6 * f.scale, WHITE, "window (%g,%g)-(%g,%g)", d->w[0], d->w[1],
+              d->w[2], d->w[3]);
+    setcolor(LIGHTCYAN);
+    for (int i = 0; i < d->n; i++) {
+        int j = (i + 1) % d->n;
+        line(wpx[2 * i], wpx[2 * i + 1], wpx[2 * j], wpx[2 * j + 1]);
+    }
+    /* The screen on the right: the viewport as given (y measured up from the bottom). */
+    setcolor(YELLOW);
+    rectangle(lab_mx(&m, d->v[0]), lab_my(&m, 479 - d->v[3]), lab_mx(&m, d->v[2]), lab_my(&m, 479 - d->v[1]));
+    lab_label(lab_mx(&m, d->v[0]), lab_my(&m, 479 - d->v[1]) + 6 * f.scale, YELLOW, "viewport (%g,%g)-(%g,%g)",
+              d->v[0], d->v[1], d->v[2], d->v[3]);
+    /* Its picture grows point by point, closed at the last step. */
+    setcolor(LIGHTGREEN);
+    for (int i = 0; i < (k == d->n - 1 ? d->n : k); i++) {
+        int j = (i + 1) % d->n;
+        line(vpx[2 * i], vpx[2 * i + 1], vpx[2 * j], vpx[2 * j + 1]);
+    }
+    setcolor(LIGHTRED);
+    circle(wpx[2 * k], wpx[2 * k + 1], 4 * f.scale);
+    circle(vpx[2 * k], vpx[2 * k + 1], 4 * f.scale);
     lab_step_view(r, k, legend);
 }
 

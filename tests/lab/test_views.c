@@ -333,6 +333,32 @@ static void every_experiment_steps(void)
     lab_result_free(&r);
 }
 
+/* The fish's dorsal fin (light blue) touches its body (light cyan). */
+static void fish_fin(void)
+{
+    char size[32];
+    open_canvas(0, size, sizeof size);
+    struct lab_result r;
+    struct lab_args a;
+    char err[128];
+    const struct lab_module *m = lab_find("figures");
+    CHECK(lab_args_defaults(m, &a) == 0 && lab_args_set(&a, "figure", "fish", err, sizeof err) == 0);
+    CHECK(lab_run(&a, &r) == 0);
+    cleardevice();
+    m->draw(&a, &r);
+    int touching = 0;
+    for (int y = 1; y < getmaxy(); y++)
+        for (int x = 1; x < getmaxx(); x++)
+            if (getpixel(x, y) == LIGHTBLUE)
+                for (int dy = -1; dy <= 1; dy++)
+                    for (int dx = -1; dx <= 1; dx++)
+                        touching += getpixel(x + dx, y + dy) == LIGHTCYAN;
+    CHECK_MSG(touching > 0, "the fin floats above the body");
+    lab_result_free(&r);
+    closegraph();
+    unsetenv("BGI_SIZE");
+}
+
 int main(void)
 {
     setenv("BGI_BACKEND", "memory", 1);
@@ -340,5 +366,6 @@ int main(void)
     named_defects();
     rendered();
     every_experiment_steps();
+    fish_fin();
     return check_done("test_views");
 }

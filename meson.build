@@ -12,6 +12,19 @@ add_project_arguments(cc.get_supported_arguments(['-Wno-unused-parameter', '-Wsh
   '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wpointer-arith', '-fno-strict-aliasing']),
   language : 'c')
 
+# A fuzz build (tests/fuzz/README.md): clang, with libFuzzer's coverage in
+# everything the targets link, and sanitizer reports fatal so libFuzzer
+# sees them as findings.
+if get_option('fuzz').enabled()
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=enabled needs clang (CC=clang meson setup ...; see tests/fuzz/README.md)')
+  endif
+  if not get_option('b_sanitize').contains('address')
+    error('-Dfuzz=enabled needs -Db_sanitize=address,undefined -Db_lundef=false')
+  endif
+  add_project_arguments('-fsanitize=fuzzer-no-link', '-fno-sanitize-recover=all', language : 'c')
+endif
+
 # ---- dependencies ----
 m_dep = cc.find_library('m', required : false)
 png_dep = dependency('libpng')

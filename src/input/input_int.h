@@ -34,6 +34,10 @@ unsigned bgi_keyq_room(const bgi_keyq *q);
  * or -EINVAL (nothing emitted past the error is meaningful). */
 int bgi_script_parse(const char *script, void (*emit)(void *ctx, unsigned char b), void *ctx);
 
+/* Opens the scripted source s (ops bgi_source_script) on a copy of script,
+ * as its open does on BGI_INPUT. Returns 0 or a negative errno, saying why. */
+int bgi_script_source_open(struct bgi_input_source *s, const char *script, char *why, size_t whylen);
+
 /* Opens a source into in->src[in->nsrc]. Failure is logged in one line
  * (at debug level when quiet: an expected absence) and returns its errno. */
 int bgi_input_add_source(bgi_input *in, const bgi_input_source_ops *ops, bool quiet);

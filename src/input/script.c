@@ -107,14 +107,9 @@ static void emit_buf(void *ctx, unsigned char b)
     p->bytes[p->len++] = b;
 }
 
-static int script_open(bgi_input_source *s, char *why, size_t whylen)
+int bgi_script_source_open(bgi_input_source *s, const char *script, char *why, size_t whylen)
 {
-    const char *env = getenv("BGI_INPUT");
-    if (!env || !*env) {
-        snprintf(why, whylen, "BGI_INPUT is not set");
-        return -ENOENT;
-    }
-    int n = bgi_script_parse(env, NULL, NULL);
+    int n = bgi_script_parse(script, NULL, NULL);
     if (n < 0) {
         snprintf(why, whylen, "BGI_INPUT: unknown {name} or \\ escape (see README)");
         return n;
@@ -125,9 +120,19 @@ static int script_open(bgi_input_source *s, char *why, size_t whylen)
         snprintf(why, whylen, "out of memory");
         return -ENOMEM;
     }
-    bgi_script_parse(env, emit_buf, p);
+    bgi_script_parse(script, emit_buf, p);
     s->priv = p;
     return 0;
+}
+
+static int script_open(bgi_input_source *s, char *why, size_t whylen)
+{
+    const char *env = getenv("BGI_INPUT");
+    if (!env || !*env) {
+        snprintf(why, whylen, "BGI_INPUT is not set");
+        return -ENOENT;
+    }
+    return bgi_script_source_open(s, env, why, whylen);
 }
 
 static void script_close(bgi_input_source *s)

@@ -79,12 +79,10 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
             if (d->pts[2 * i + e] < box[e]) box[e] = d->pts[2 * i + e];
             if (d->pts[2 * i + e] > box[e + 2]) box[e + 2] = d->pts[2 * i + e];
         }
-    int l, t, rt, b;
-    lab_step_area(r, k, legend, &l, &t, &rt, &b);
     struct lab_frame f;
     lab_frame_current(&f);
     struct lab_screen_map m;
-    lab_screen_fit(&m, box[0] - 8, box[1] - 14, box[2] + 16, box[3] + 8, l, t - f.lh, rt, b + f.lh, f.scale);
+    lab_step_screen(r, k, legend, box[0] - 8, box[1] - 14, box[2] + 16, box[3] + 8, &m);
     int pts[22];
     for (int i = 0; i < 11; i++) {
         pts[2 * i] = lab_mx(&m, d->pts[2 * i]);
@@ -92,7 +90,6 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
     }
     setcolor(YELLOW);
     drawpoly(k == 9 ? 11 : k + 1, pts);
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
     for (int i = 0; i <= k; i++)
         lab_label(pts[2 * i] + 4 * f.scale, pts[2 * i + 1] - 10 * f.scale, i == k && k < 9 ? YELLOW : LIGHTGRAY,
                   "%d", i);
@@ -100,8 +97,6 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
         setcolor(LIGHTRED);
         circle(pts[2 * k], pts[2 * k + 1], 4 * f.scale);
     }
-    if (m.zoom < 1)
-        lab_scene_zoomed(m.zoom, l, t - 2 * f.lh);
     lab_step_view(r, k, legend);
 }
 

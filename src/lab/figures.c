@@ -177,12 +177,8 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
             if (hi > box[e + 2]) box[e + 2] = hi;
         }
     }
-    int l, t, rt, b;
-    lab_step_area(r, k, legend, &l, &t, &rt, &b);
-    struct lab_frame fr;
-    lab_frame_current(&fr);
     struct lab_screen_map m;
-    lab_screen_fit(&m, box[0] - 4, box[1] - 4, box[2] + 4, box[3] + 4, l, t - fr.lh, rt, b + fr.lh, fr.scale);
+    lab_step_screen(r, k, legend, box[0] - 4, box[1] - 4, box[2] + 4, box[3] + 4, &m);
     for (int i = 0; i <= k; i++) {
         const struct prim *p = &f->p[i];
         setcolor(i == k && k < f->n - 1 ? YELLOW : p->color);
@@ -196,8 +192,6 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
         case P_RECT: rectangle(x, y, lab_mx(&m, p->v[2]), lab_my(&m, p->v[3])); break;
         }
     }
-    if (m.zoom < 1)
-        lab_scene_zoomed(m.zoom, l, t - 2 * fr.lh);
     setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
     lab_step_view(r, k, legend);
 }

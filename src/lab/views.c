@@ -766,6 +766,19 @@ void lab_step_area(const struct lab_result *r, int k, const char *legend, int *l
     free(g.band.l);
 }
 
+void lab_step_screen(const struct lab_result *r, int k, const char *legend, double x0, double y0, double x1,
+                     double y1, struct lab_screen_map *m)
+{
+    int l, t, rt, b;
+    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+    struct lab_frame f;
+    lab_frame_current(&f);
+    /* No labels above these scenes: the area's room for them is theirs. */
+    lab_screen_fit(m, x0, y0, x1, y1, l, t - f.lh, rt, b + f.lh, f.scale);
+    lab_scene_zoomed(m->zoom, l, t - 2 * f.lh);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
+}
+
 void lab_scene_zoomed(double zoom, int l, int t)
 {
     if (zoom >= 1)

@@ -78,6 +78,11 @@ void lab_panel_layout(struct lab_view *v, const struct lab_frame *f, const struc
  * (call it after the scene, with the same k and legend). */
 void lab_step_area(const struct lab_result *r, int k, const char *legend, int *l, int *t, int *rt, int *b);
 void lab_step_view(const struct lab_result *r, int k, const char *legend);
+/* lab_step_screen - for scenes in screen coordinates (y down): the box
+ * x0..x1, y0..y1 fitted into step k's scene area, zoomed in at most to the
+ * text scale (which the scene's text is then set to); says when zoomed out. */
+void lab_step_screen(const struct lab_result *r, int k, const char *legend, double x0, double y0, double x1,
+                     double y1, struct lab_screen_map *m);
 /* lab_scene_zoomed - says "zoomed out 1:N" at the scene's top left when zoom < 1. */
 void lab_scene_zoomed(double zoom, int l, int t);
 

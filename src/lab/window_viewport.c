@@ -83,14 +83,17 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
     snprintf(legend, sizeof legend, "sx = %.4f  sy = %.4f; red: point %c in both", d->sx, d->sy, 'A' + k % 26);
     lab_caption(a->module);
     /* The 640x480 layout (the viewport is in its screen coordinates), fitted
-     * to the canvas's scene area. */
-    int l, t, rt, b;
-    lab_step_area(r, k, legend, &l, &t, &rt, &b);
+     * by its extent to the canvas's scene area. */
     struct lab_frame f;
     lab_frame_current(&f);
     struct lab_screen_map m;
-    lab_screen_fit(&m, 0, 40, 640, 480, l, t - f.lh, rt, b + f.lh, f.scale);
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
+    /* The box: the world pane with its label, the viewport with its label. */
+    char vlabel[128];
+    snprintf(vlabel, sizeof vlabel, "viewport (%g,%g)-(%g,%g)", d->v[0], d->v[1], d->v[2], d->v[3]);
+    double lw = 8.0 * (double)strlen(vlabel);
+    double x1 = d->v[0] + lw > d->v[2] ? d->v[0] + lw : d->v[2];
+    double y0 = 479 - d->v[3] < 100 ? 479 - d->v[3] : 100, y1 = 479 - d->v[1] + 16 > 392 ? 479 - d->v[1] + 16 : 392;
+    lab_step_screen(r, k, legend, d->v[0] < 24 ? d->v[0] : 24, y0 - 4, x1 > 316 ? x1 + 4 : 320, y1, &m);
     /* The world on the left: the window scaled to 280 x 280 at (30, 100). */
     double ww = d->w[2] - d->w[0], wh = d->w[3] - d->w[1];
     double zoom = 280.0 / (ww > wh ? ww : wh);
@@ -113,8 +116,7 @@ static void draw_step(const struct lab_args *a, const struct lab_result *r, int 
     /* The screen on the right: the viewport as given (y measured up from the bottom). */
     setcolor(YELLOW);
     rectangle(lab_mx(&m, d->v[0]), lab_my(&m, 479 - d->v[3]), lab_mx(&m, d->v[2]), lab_my(&m, 479 - d->v[1]));
-    lab_label(lab_mx(&m, d->v[0]), lab_my(&m, 479 - d->v[1]) + 6 * f.scale, YELLOW, "viewport (%g,%g)-(%g,%g)",
-              d->v[0], d->v[1], d->v[2], d->v[3]);
+    lab_label(lab_mx(&m, d->v[0]), lab_my(&m, 479 - d->v[1]) + 6 * f.scale, YELLOW, "%s", vlabel);
     /* Its picture grows point by point, closed at the last step. */
     setcolor(LIGHTGREEN);
     for (int i = 0; i < (k == d->n - 1 ? d->n : k); i++) {

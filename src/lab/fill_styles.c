@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "lab.h"
+#include "views.h"
 
 static const char *const style_names[] = {
     "EMPTY_FILL", "SOLID_FILL", "LINE_FILL", "LTSLASH_FILL", "SLASH_FILL", "BKSLASH_FILL",
@@ -37,19 +38,34 @@ static void draw(const struct lab_args *a, const struct lab_result *r)
     static const char user[8] = { (char)0xCC, (char)0xCC, 0x33, 0x33, (char)0xCC, (char)0xCC, 0x33, 0x33 };
     int color = lab_int(a, "color");
     lab_caption(a->module);
+    /* Four columns and four rows of cells filling the frame (156 x 110 at
+     * 640x480); the patterns stay 8x8 pixels, as BGI's are. */
+    struct lab_frame f;
+    lab_frame_current(&f);
+    double cw = (f.w - 28.0) / 4, ch = (f.bottom - f.top - 8.0) / 4;
+    if (ch > cw * 110 / 156) /* cells may be wider (room for the names), never taller */
+        ch = cw * 110 / 156;
+    double sx = cw / 156, sy = ch / 110;
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
     for (int i = 0; i < 13; i++) {
         int col = i % 4, row = i / 4;
-        int l = 14 + col * 156, t = 32 + row * 110;
+        double l = 14 + col * cw, t = f.top + 12 + row * ch;
         /* A quadrilateral like the manual's, in its own cell. */
-        int poly[8] = { l + 10, t + 10, l + 140, t + 20, l + 120, t + 85, l + 20, t + 75 };
+        static const int quad[8] = { 10, 10, 140, 20, 120, 85, 20, 75 };
+        int poly[8];
+        for (int v = 0; v < 4; v++) {
+            poly[2 * v] = lab_iround(l + quad[2 * v] * sx);
+            poly[2 * v + 1] = lab_iround(t + quad[2 * v + 1] * sy);
+        }
         if (i == 12)
             setfillpattern(user, color);
         else
             setfillstyle(i, color);
         setcolor(WHITE);
         fillpoly(4, poly);
-        lab_label(l + 4, t + 92, LIGHTGRAY, "%d %s", i, style_names[i]);
+        lab_label(lab_iround(l + 4 * sx), lab_iround(t + 88 * sy), LIGHTGRAY, "%d %s", i, style_names[i]);
     }
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
     (void)r;
 }
 

@@ -779,6 +779,15 @@ void lab_step_screen(const struct lab_result *r, int k, const char *legend, doub
     settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
 }
 
+double lab_scene_zoom640(void)
+{
+    struct lab_frame f;
+    lab_frame_current(&f);
+    double zx = f.w / 640.0, zy = f.bottom / 468.0;
+    double z = zx < zy ? zx : zy;
+    return z > 1 ? z : 1;
+}
+
 void lab_scene_zoomed(double zoom, int l, int t)
 {
     if (zoom >= 1)

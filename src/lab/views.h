@@ -83,6 +83,9 @@ void lab_step_view(const struct lab_result *r, int k, const char *legend);
  * text scale (which the scene's text is then set to); says when zoomed out. */
 void lab_step_screen(const struct lab_result *r, int k, const char *legend, double x0, double y0, double x1,
                      double y1, struct lab_screen_map *m);
+/* lab_scene_zoom640 - for scenes laid out for 640x480: the factor that
+ * stretches that layout over the canvas above the footer (1 at 640x480). */
+double lab_scene_zoom640(void);
 /* lab_scene_zoomed - says "zoomed out 1:N" at the scene's top left when zoom < 1. */
 void lab_scene_zoomed(double zoom, int l, int t);
 

@@ -12,6 +12,7 @@
 
 #include "colorspace.h"
 #include "lab.h"
+#include "views.h"
 
 enum { M_RGB, M_HSV, M_HLS, M_CMY, M_CMYK, M_YIQ };
 
@@ -110,24 +111,26 @@ static int rgbcolor(double r, double g, double b)
     return COLOR(lab_color_byte(r), lab_color_byte(g), lab_color_byte(b));
 }
 
-/* A horizontal strip of 360 columns; f gives the colour of column t in 0..1. */
+/* A horizontal strip of 360 z columns (z: the scene's zoom); f gives the
+ * colour of column t in 0..1. */
 static void strip(int x, int y, const char *label, double mark,
-                  void (*f)(const struct colors *, double, double *), const struct colors *c)
+                  void (*f)(const struct colors *, double, double *), const struct colors *c, double z)
 {
     double rgb[3];
+    int n = lab_iround(360 * z), u = lab_iround(z);
 
-    lab_label(x, y - 10, LIGHTGRAY, "%s", label);
-    for (int i = 0; i < 360; i++) {
-        f(c, i / 359.0, rgb);
+    lab_label(x, y - textheight("X") - 2, LIGHTGRAY, "%s", label);
+    for (int i = 0; i < n; i++) {
+        f(c, i / (n - 1.0), rgb);
         setcolor(rgbcolor(rgb[0], rgb[1], rgb[2]));
-        line(x + i, y, x + i, y + 20);
+        line(x + i, y, x + i, y + lab_iround(20 * z));
     }
     /* a marker where the colour itself is */
-    int mx = x + lab_iround(mark * 359);
+    int mx = x + lab_iround(mark * (n - 1)), my = y + lab_iround(22 * z);
     setcolor(WHITE);
-    line(mx, y + 22, mx - 4, y + 28);
-    line(mx, y + 22, mx + 4, y + 28);
-    line(mx - 4, y + 28, mx + 4, y + 28);
+    line(mx, my, mx - 4 * u, my + 6 * u);
+    line(mx, my, mx + 4 * u, my + 6 * u);
+    line(mx - 4 * u, my + 6 * u, mx + 4 * u, my + 6 * u);
 }
 
 static void by_hue(const struct colors *c, double t, double *o)
@@ -159,33 +162,39 @@ static void draw(const struct lab_args *a, const struct lab_result *r)
     const double *p = c->rgb;
 
     lab_caption(a->module);
+    /* The 640x480 layout stretched over the canvas, its text at the views' scale. */
+    double z = lab_scene_zoom640();
+#define Z(v) lab_iround((v) * z)
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, lab_text_scale(getmaxx() + 1, getmaxy() + 1));
     /* the swatch */
     setfillstyle(SOLID_FILL, rgbcolor(p[0], p[1], p[2]));
-    bar(20, 40, 200, 200);
+    bar(Z(20), Z(40), Z(200), Z(200));
     setcolor(WHITE);
-    rectangle(19, 39, 201, 201);
+    rectangle(Z(20) - 1, Z(40) - 1, Z(200) + 1, Z(200) + 1);
     /* its grey (the Y of YIQ: what a black-and-white set shows) */
     setfillstyle(SOLID_FILL, rgbcolor(c->yiq[0], c->yiq[0], c->yiq[0]));
-    bar(20, 206, 200, 236);
-    lab_label(24, 240, LIGHTGRAY, "Y (luma) %.3f", c->yiq[0]);
+    bar(Z(20), Z(206), Z(200), Z(236));
+    lab_label(Z(24), Z(240), LIGHTGRAY, "Y (luma) %.3f", c->yiq[0]);
 
-    int x = 230, y = 44;
+    int x = Z(230), y = Z(44), dy = Z(16);
     lab_label(x, y, WHITE, "RGB   %3d %3d %3d", lab_color_byte(p[0]), lab_color_byte(p[1]),
               lab_color_byte(p[2]));
-    lab_label(x, y += 16, WHITE, "HSV   H %6.2f  S %.3f  V %.3f", c->hsv[0], c->hsv[1], c->hsv[2]);
-    lab_label(x, y += 16, WHITE, "HLS   H %6.2f  L %.3f  S %.3f", c->hls[0], c->hls[1], c->hls[2]);
-    lab_label(x, y += 16, WHITE, "CMY   C %.3f  M %.3f  Y %.3f", c->cmy[0], c->cmy[1], c->cmy[2]);
-    lab_label(x, y += 16, WHITE, "CMYK  C %.3f  M %.3f  Y %.3f  K %.3f", c->cmyk[0], c->cmyk[1],
+    lab_label(x, y += dy, WHITE, "HSV   H %6.2f  S %.3f  V %.3f", c->hsv[0], c->hsv[1], c->hsv[2]);
+    lab_label(x, y += dy, WHITE, "HLS   H %6.2f  L %.3f  S %.3f", c->hls[0], c->hls[1], c->hls[2]);
+    lab_label(x, y += dy, WHITE, "CMY   C %.3f  M %.3f  Y %.3f", c->cmy[0], c->cmy[1], c->cmy[2]);
+    lab_label(x, y += dy, WHITE, "CMYK  C %.3f  M %.3f  Y %.3f  K %.3f", c->cmyk[0], c->cmyk[1],
               c->cmyk[2], c->cmyk[3]);
-    lab_label(x, y += 16, WHITE, "YIQ   Y %.3f  I %+.3f  Q %+.3f", c->yiq[0], c->yiq[1], c->yiq[2]);
+    lab_label(x, y += dy, WHITE, "YIQ   Y %.3f  I %+.3f  Q %+.3f", c->yiq[0], c->yiq[1], c->yiq[2]);
     if (c->clipped)
-        lab_label(x, y += 16, LIGHTRED, "(outside the RGB cube: clipped)");
+        lab_label(x, y += dy, LIGHTRED, "(outside the RGB cube: clipped)");
 
-    strip(250, 190, "hue (HSV, S = V = 1)", c->hsv[0] / 359, by_hue, c);
-    strip(250, 250, "saturation (HSV)", c->hsv[1], by_sat, c);
-    strip(250, 310, "value (HSV)", c->hsv[2], by_value, c);
-    strip(250, 370, "lightness (HLS)", c->hls[1], by_light, c);
-    strip(250, 430, "grey ramp (Y)", c->yiq[0], by_luma, c);
+    strip(Z(250), Z(190), "hue (HSV, S = V = 1)", c->hsv[0] / 359, by_hue, c, z);
+    strip(Z(250), Z(250), "saturation (HSV)", c->hsv[1], by_sat, c, z);
+    strip(Z(250), Z(310), "value (HSV)", c->hsv[2], by_value, c, z);
+    strip(Z(250), Z(370), "lightness (HLS)", c->hls[1], by_light, c, z);
+    strip(Z(250), Z(430), "grey ramp (Y)", c->yiq[0], by_luma, c, z);
+#undef Z
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
 }
 
 static const struct lab_qa pre[] = {

@@ -17,6 +17,7 @@
 
 #include "image.h"
 #include "lab.h"
+#include "views.h"
 
 enum { OP_NEGATIVE, OP_GRAY, OP_BRIGHT, OP_CONTRAST, OP_THRESHOLD, OP_FLIPH, OP_FLIPV, OP_ROT90,
        OP_ROT180, OP_ROT270, OP_CROP, OP_HISTOGRAM };
@@ -136,21 +137,29 @@ static int compute(const struct lab_args *a, struct lab_result *r)
 /* im drawn with its top left at (x0,y0), shrunk (nearest pixel) to fit w x h */
 static void show(const struct lab_image *im, int x0, int y0, int w, int h)
 {
-    int den = 1;
+    int den = 1, up = 1;
 
     while (im->w > w * den || im->h > h * den)
         den++;
+    /* a small image on a large canvas: whole screen pixels per image pixel */
+    while (den == 1 && im->w * (up + 1) <= w && im->h * (up + 1) <= h)
+        up++;
     for (int y = 0; y * den < im->h; y++)
         for (int x = 0; x * den < im->w; x++) {
             const unsigned char *p = lab_px(im, x * den, y * den);
-            putpixel(x0 + x, y0 + y, COLOR(p[0], p[1], p[2]));
+            if (up == 1)
+                putpixel(x0 + x, y0 + y, COLOR(p[0], p[1], p[2]));
+            else {
+                setfillstyle(SOLID_FILL, COLOR(p[0], p[1], p[2]));
+                bar(x0 + x * up, y0 + y * up, x0 + x * up + up - 1, y0 + y * up + up - 1);
+            }
         }
     setcolor(DARKGRAY);
-    rectangle(x0 - 1, y0 - 1, x0 + (im->w + den - 1) / den, y0 + (im->h + den - 1) / den);
+    rectangle(x0 - 1, y0 - 1, x0 + up * ((im->w + den - 1) / den), y0 + up * ((im->h + den - 1) / den));
 }
 
-/* the grey-level histogram as 256 one-pixel bars, scaled to the tallest */
-static void histogram(const unsigned long h[256], int x0, int y0, int height, int color)
+/* the grey-level histogram as 256 bars bw pixels wide, scaled to the tallest */
+static void histogram(const unsigned long h[256], int x0, int y0, int height, int bw, int color)
 {
     unsigned long most = 1;
 
@@ -158,12 +167,12 @@ static void histogram(const unsigned long h[256], int x0, int y0, int height, in
         if (h[v] > most)
             most = h[v];
     setcolor(DARKGRAY);
-    rectangle(x0 - 1, y0 - height - 1, x0 + 256, y0 + 1);
-    setcolor(color);
+    rectangle(x0 - 1, y0 - height - 1, x0 + 256 * bw, y0 + 1);
+    setfillstyle(SOLID_FILL, color);
     for (int v = 0; v < 256; v++) {
         int bar_h = (int)((h[v] * (unsigned long)height + most - 1) / most);
         if (bar_h > 0)
-            line(x0 + v, y0, x0 + v, y0 - bar_h + 1);
+            bar(x0 + v * bw, y0 - bar_h + 1, x0 + v * bw + bw - 1, y0);
     }
 }
 
@@ -172,14 +181,21 @@ static void draw(const struct lab_args *a, const struct lab_result *r)
     const struct images *d = r->data;
 
     lab_caption(a->module);
-    lab_label(20, 28, LIGHTGRAY, "original %dx%d", d->in.w, d->in.h);
-    lab_label(330, 28, LIGHTGRAY, "%s %dx%d", lab_choice_word(a, "op"), d->out.w, d->out.h);
-    show(&d->in, 20, 40, 290, 240);
-    show(&d->out, 330, 40, 290, 240);
-    lab_label(20, 300, LIGHTGRAY, "grey histogram (original)");
-    lab_label(330, 300, LIGHTGRAY, "grey histogram (result)");
-    histogram(d->hin[3], 20, 460, 140, LIGHTGRAY);
-    histogram(d->hout[3], 330, 460, 140, WHITE);
+    /* The 640x480 layout stretched over the canvas. */
+    double z = lab_scene_zoom640();
+#define Z(v) lab_iround((v) * z)
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, lab_text_scale(getmaxx() + 1, getmaxy() + 1));
+    int bw = (int)z, lift = textheight("X") - 8;
+    lab_label(Z(20), Z(28) - lift, LIGHTGRAY, "original %dx%d", d->in.w, d->in.h);
+    lab_label(Z(330), Z(28) - lift, LIGHTGRAY, "%s %dx%d", lab_choice_word(a, "op"), d->out.w, d->out.h);
+    show(&d->in, Z(20), Z(40), Z(290), Z(240));
+    show(&d->out, Z(330), Z(40), Z(290), Z(240));
+    lab_label(Z(20), Z(300) - lift, LIGHTGRAY, "grey histogram (original)");
+    lab_label(Z(330), Z(300) - lift, LIGHTGRAY, "grey histogram (result)");
+    histogram(d->hin[3], Z(20), Z(460), Z(140), bw, LIGHTGRAY);
+    histogram(d->hout[3], Z(330), Z(460), Z(140), bw, WHITE);
+#undef Z
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
 }
 
 static const struct lab_qa pre[] = {

@@ -29,6 +29,15 @@ int cmd_gallery(int argc, char **argv);
 int gallery(const char *dir);
 void use_memory_backend(void);
 
+/* screen.c */
+/* open_screen - initgraph for the interactive command `bgilab what`.
+ * Without a display (the memory backend chosen as the fallback, or asked
+ * for with BGI_BACKEND=memory unless allow_memory) it closes graphics,
+ * says so with the probes' reasons and `instead` (what to do without a
+ * display), and returns -1; 0 when a screen is open. */
+int open_screen(const char *what, const char *instead, int allow_memory);
+void no_display_help(FILE *f, const char *what, const char *instead, const char *why);
+
 /* kiosk.c */
 int cmd_kiosk(int argc, char **argv);
 /* kiosk_run - the menu on an open graphics context; returns when asked to quit. */

@@ -200,7 +200,8 @@ int cmd_kiosk(int argc, char **argv)
                  "  the full-screen menu: Up/Down choose, Enter open, Esc back, H help.\n"
                  "  After SECONDS (default 300, 0 = never) without a key it returns to the menu.\n"
                  "  --snapshot-dir DIR (for tests): before reading each key, write the screen\n"
-                 "  to DIR/0000.ppm, DIR/0001.ppm, ... (DIR must exist).");
+                 "  to DIR/0000.ppm, DIR/0001.ppm, ... (DIR must exist); the only way it runs\n"
+                 "  on the memory backend. Without a display it says so and exits 1.");
             return 0;
         }
         if (!strcmp(argv[i], "--idle") && i + 1 < argc) {
@@ -222,13 +223,12 @@ int cmd_kiosk(int argc, char **argv)
         fprintf(stderr, "bgilab kiosk: unexpected argument '%s'\n", argv[i]);
         return EXIT_USAGE;
     }
-    int gd = DETECT, gm = 0;
-    initgraph(&gd, &gm, "");
-    int err = graphresult();
-    if (err != grOk) {
-        fprintf(stderr, "bgilab kiosk: cannot open graphics: %s\n", grapherrormsg(err));
+    /* On the memory backend nobody could use it (and under systemd it would
+     * restart for ever): only the test hook, scripted, may run it there. */
+    if (open_screen("kiosk", "bgilab gallery DIR renders every experiment's default scene into "
+                    "DIR, bgilab run NAME --out FILE.png one of them",
+                    play_snapshot_dir != NULL) < 0)
         return 1;
-    }
     int rc = kiosk_run(idle * 1000u);
     closegraph();
     return rc;

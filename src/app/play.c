@@ -45,18 +45,6 @@ int read_key(unsigned idle_ms)
     return c;
 }
 
-static int open_display(void)
-{
-    int gd = DETECT, gm = 0;
-    initgraph(&gd, &gm, "");
-    int err = graphresult();
-    if (err != grOk) {
-        fprintf(stderr, "bgilab: cannot open graphics: %s\n", grapherrormsg(err));
-        return -1;
-    }
-    return 0;
-}
-
 /* The footer bar: lab_frame's bottom rows, which no view draws into. */
 static void footer(const char *text)
 {
@@ -149,8 +137,14 @@ static int step_grid(const struct lab_args *a, const struct lab_result *r)
 
 int play_module(const struct lab_args *a, const struct lab_result *r, int standalone)
 {
-    if (standalone && open_display() < 0)
-        return 1;
+    if (standalone) {
+        char what[128], instead[256];
+        snprintf(what, sizeof what, "run %s", a->module->name);
+        snprintf(instead, sizeof instead, "bgilab run %s --out FILE.png draws the scene into a "
+                 "picture, --trace prints the step table", a->module->name);
+        if (open_screen(what, instead, 1) < 0)
+            return 1;
+    }
     int rc = 0;
     if (lab_steps(a->module, r) > 0)
         rc = step_grid(a, r);
@@ -180,7 +174,11 @@ int play_module(const struct lab_args *a, const struct lab_result *r, int standa
 int play_compare(const struct lab_args *a, const struct lab_result *ra,
                  const struct lab_args *b, const struct lab_result *rb)
 {
-    if (open_display() < 0)
+    char what[160], instead[256];
+    snprintf(what, sizeof what, "compare %s %s", a->module->name, b->module->name);
+    snprintf(instead, sizeof instead, "bgilab compare %s %s --out FILE.png draws the overlay into a "
+             "picture", a->module->name, b->module->name);
+    if (open_screen(what, instead, 1) < 0)
         return 1;
     cleardevice();
     lab_grid_draw(a->module, ra, lab_grid_steps(ra), b->module, rb);

@@ -112,4 +112,19 @@ elif [ -f "$GOLDEN" ]; then
         echo "FAIL: default scenes differ from $GOLDEN (LAB_UPDATE_GOLDEN=1 to accept)"; fail=1
     fi
 fi
+# No display (auto backend, no DRM or fbdev device): the interactive commands
+# say so and what to do instead, and fail; the kiosk refuses the memory backend.
+nodisplay() { env -u BGI_BACKEND BGI_DRM_DEVICE="$T/no-card" BGI_FBDEV="$T/no-fb" "$@" </dev/null; }
+check "run, no display" 1 nodisplay "$B" run bresenham-line
+has "run, no display" "$T/err" "bgilab run bresenham-line: no display to show it on:"
+has "run, no display" "$T/err" "drm: $T/no-card: No such file or directory"
+has "run, no display" "$T/err" "bgilab run bresenham-line --out FILE.png draws the scene into a picture, --trace prints"
+has "run, no display" "$T/err" "sudo usermod -aG video,input"
+check "kiosk, no display" 1 nodisplay "$B" kiosk
+has "kiosk, no display" "$T/err" "bgilab kiosk: no display to show it on:"
+check "compare, no display" 1 nodisplay "$B" compare dda-line
+has "compare, no display" "$T/err" "bgilab compare dda-line bresenham-line --out FILE.png"
+check "kiosk on memory" 1 "$B" kiosk
+has "kiosk on memory" "$T/err" "BGI_BACKEND=memory has no screen for it"
+
 exit $fail

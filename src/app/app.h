@@ -20,6 +20,9 @@ void module_help(const struct lab_module *m, FILE *f);
 int parse_params(struct lab_args *a, int argc, char **argv, int from,
                  int (*is_flag)(const char *opt, int *takes_value));
 
+/* report.c: bgilab report EXPERIMENT ... --out RECORD.html|.md */
+int cmd_report(int argc, char **argv);
+
 /* render.c */
 /* render_png - m's scene for a (result r) into path with the memory backend. */
 int render_png(const struct lab_args *a, const struct lab_result *r, const char *path);

@@ -13,6 +13,7 @@
 
 #include "app.h"
 #include "check.h"
+#include "trace_format.h"
 
 static int ends_with(const char *s, const char *suffix)
 {
@@ -185,22 +186,6 @@ static void csv_field(FILE *f, const char *s)
     fputc('"', f);
 }
 
-static void html_text(FILE *f, const char *s)
-{
-    for (; *s; s++) {
-        if (*s == '<')
-            fputs("&lt;", f);
-        else if (*s == '>')
-            fputs("&gt;", f);
-        else if (*s == '&')
-            fputs("&amp;", f);
-        else if (*s == '"')
-            fputs("&quot;", f);
-        else
-            fputc(*s, f);
-    }
-}
-
 static int by_name(const void *a, const void *b)
 {
     return strcmp(*(char *const *)a, *(char *const *)b);
@@ -308,7 +293,7 @@ int check_class(const struct check_spec *spec, const char *dir, const char *cc,
         csv_field(csv, v.first_reason);
         fputc('\n', csv);
         fputs("<tr><td>", html);
-        html_text(html, names[i]);
+        lab_html_text(html, names[i]);
         fprintf(html, "</td><td class=\"%s\">%s %d/%d</td><td>", verdict, verdict, v.passed, v.cases);
         if (access(shot, R_OK) == 0) {
             fprintf(html, "<img src=\"%s.png\" width=\"160\" alt=\"its picture\">", names[i]);
@@ -317,7 +302,7 @@ int check_class(const struct check_spec *spec, const char *dir, const char *cc,
         if (access(diff, R_OK) == 0)
             fprintf(html, "<img src=\"%s-diff.png\" width=\"160\" alt=\"differences\">", names[i]);
         fputs("</td><td>", html);
-        html_text(html, v.first_reason);
+        lab_html_text(html, v.first_reason);
         fputs("</td></tr>\n", html);
         free(names[i]);
     }

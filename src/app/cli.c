@@ -8,6 +8,7 @@
 #include "views.h"
 #include "play.h"
 #include "check.h"
+#include "trace_format.h"
 
 void usage(FILE *f)
 {
@@ -15,7 +16,8 @@ void usage(FILE *f)
           "  (none)                  the kiosk on the console; without a display, renders\n"
           "                          the gallery into ./bgilab-gallery/\n"
           "  list                    the experiments, numbered as the lab manual\n"
-          "  run NAME [--PARAM VALUE ...] [--trace] [--out FILE.png] [--step K]\n"
+          "  run NAME [--PARAM VALUE ...] [--trace [--format text|csv|markdown]]\n"
+          "           [--out FILE.png] [--step K]\n"
           "                          one experiment: --trace prints the step table,\n"
           "                          --out renders the scene to a PNG (no display needed),\n"
           "                          neither: the interactive view on the display;\n"
@@ -26,6 +28,9 @@ void usage(FILE *f)
           "  check NAME PROGRAM [--PARAM VALUE ...] [--out FILE.png]\n"
           "                          a student's program against the reference algorithm\n"
           "  check NAME --class DIR  every program in DIR, with CSV and HTML reports\n"
+          "  report NAME [--PARAM VALUE ...] --out RECORD.html|RECORD.md\n"
+          "                          the lab record: aim, algorithm, inputs, step table,\n"
+          "                          output picture, questions and answers\n"
           "  gallery DIR             every experiment's default scene as DIR/NAME.png\n"
           "  kiosk [--idle SECONDS]  the full-screen menu (arrows, Enter, Esc)\n"
           "NAME is a name from `bgilab list` or the manual's number (e.g. 3).\n",
@@ -121,11 +126,12 @@ void module_help(const struct lab_module *m, FILE *f)
         fprintf(f, "The manual's program reads: %s (bgilab check %s PROGRAM feeds it so)\n", order,
                 m->name);
     }
-    fputs("Options: --trace (print the step table), --out FILE.png", f);
+    fputs("Options: --trace (print the step table; --format text|csv|markdown), --out FILE.png", f);
     if (m->draw_step || m->draw == lab_draw_raster)
         fprintf(f, ", --step K (the scene at step K: %s)\n", m->draw_step ? "see the step table" : "one trace row per step");
     else
         fputs("\n  (nothing to step: the scene is one picture, --step is refused)\n", f);
+    fprintf(f, "The lab record: bgilab report %s --out RECORD.html (or .md)\n", m->name);
 }
 
 int cmd_help(int argc, char **argv)
@@ -199,7 +205,7 @@ int parse_params(struct lab_args *a, int argc, char **argv, int from,
 
 static int run_flag(const char *opt, int *takes_value)
 {
-    static const char *const with_value[] = { "--out", "--step", NULL };
+    static const char *const with_value[] = { "--out", "--step", "--format", NULL };
     static const char *const without[] = { "--trace", "--help", "-h", NULL };
     for (int i = 0; with_value[i]; i++)
         if (!strcmp(opt, with_value[i])) {
@@ -216,6 +222,8 @@ static int run_flag(const char *opt, int *takes_value)
 
 struct run_opts {
     int trace, help;
+    int format; /* of --trace: enum lab_trace_format */
+    int format_given;
     const char *out;
     int step; /* -1: all */
 };
@@ -229,7 +237,16 @@ static int get_opts(int argc, char **argv, int from, struct run_opts *o)
             o->trace = 1;
         else if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             o->help = 1;
-        else if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--step")) {
+        else if (!strcmp(argv[i], "--format")) {
+            if (i + 1 >= argc || (o->format = lab_trace_format_named(argv[i + 1])) < 0 ||
+                o->format == LAB_TRACE_HTML) {
+                fprintf(stderr, "bgilab: --format: '%s' is not one of text, csv, markdown\n",
+                        i + 1 < argc ? argv[i + 1] : "");
+                return -1;
+            }
+            o->format_given = 1;
+            i++;
+        } else if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--step")) {
             if (i + 1 >= argc) {
                 fprintf(stderr, "bgilab: %s needs a value\n", argv[i]);
                 return -1;
@@ -271,6 +288,10 @@ int cmd_run(int argc, char **argv)
         module_help(m, stdout);
         return 0;
     }
+    if (o.format_given && !o.trace) {
+        fprintf(stderr, "bgilab run: --format is the format of --trace: give --trace too\n");
+        return EXIT_USAGE;
+    }
     struct lab_args a;
     if (lab_args_defaults(m, &a) < 0)
         return 1;
@@ -296,7 +317,7 @@ int cmd_run(int argc, char **argv)
         return EXIT_USAGE;
     }
     if (o.trace)
-        lab_trace_print(&r.trace, stdout);
+        lab_trace_write(&r.trace, stdout, (enum lab_trace_format)o.format);
     if (o.out) {
         if (o.step >= 0) {
             use_memory_backend();

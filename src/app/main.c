@@ -8,6 +8,7 @@
  *   bgilab gallery DIR     every default scene as DIR/NAME.png
  *   bgilab kiosk           the full-screen menu
  *   bgilab check EXP PROG  a student's program against the reference
+ *   bgilab report EXP      the lab record (HTML or Markdown)
  */
 #include <graphics.h>
 #include <barebgi.h>
@@ -53,11 +54,13 @@ int main(int argc, char **argv)
         return cmd_compare(argc - 1, argv + 1);
     if (!strcmp(cmd, "gallery"))
         return cmd_gallery(argc - 1, argv + 1);
+    if (!strcmp(cmd, "report"))
+        return cmd_report(argc - 1, argv + 1);
     if (!strcmp(cmd, "check"))
         return cmd_check(argc - 1, argv + 1);
     if (!strcmp(cmd, "kiosk"))
         return cmd_kiosk(argc - 1, argv + 1);
-    fprintf(stderr, "bgilab: unknown command '%s' (try: list, run, compare, check, gallery, kiosk, --help)\n",
+    fprintf(stderr, "bgilab: unknown command '%s' (try: list, run, compare, check, report, gallery, kiosk, --help)\n",
             cmd);
     return EXIT_USAGE;
 }

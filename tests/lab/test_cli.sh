@@ -112,6 +112,48 @@ elif [ -f "$GOLDEN" ]; then
         echo "FAIL: default scenes differ from $GOLDEN (LAB_UPDATE_GOLDEN=1 to accept)"; fail=1
     fi
 fi
+# --trace --format: CSV and Markdown tables, whole cells.
+check "trace csv" 0 "$B" run bresenham-line --trace --format csv
+has "trace csv" "$T/out" "k,x,y,p,next"
+has "trace csv" "$T/out" "4,3,4,-,end"
+has "trace csv" "$T/out" '"dx = 3, dy = 4: y axis is the major one, steps of +1 and +1"'
+check "trace markdown" 0 "$B" run bresenham-line --trace --format markdown
+has "trace markdown" "$T/out" "| ---: | ---: | ---: | ---: | ---: |"
+has "trace markdown" "$T/out" "| 3 | 2 | 3 | 4 | both |"
+has "trace markdown" "$T/out" "p0 = 2\*dx - dy = 2"
+check "trace text" 0 "$B" run bresenham-line --trace --format text
+has "trace text" "$T/out" "3 | 2 | 3 |  4 |   both"
+check "bad format" 2 "$B" run bresenham-line --trace --format xml
+has "bad format" "$T/err" "--format: 'xml' is not one of text, csv, markdown"
+check "format without trace" 2 "$B" run bresenham-line --format csv
+has "format without trace" "$T/err" "give --trace too"
+
+# bgilab report: the lab record with the whole table and the picture beside it.
+check "report html" 0 "$B" report dda-circle --r 40 --out "$T/rec.html"
+has "report html" "$T/out" "wrote $T/rec.html and $T/rec.png"
+for h in "<h2>Aim</h2>" "<h2>Algorithm</h2>" "<h2>Inputs</h2>" "<h2>Step table</h2>" \
+         "<h2>Output</h2>" '<img src="rec.png"' "<h2>Post-experiment questions</h2>" \
+         "<tr><td>r</td><td>40</td><td>radius</td></tr>" "bgilab report dda-circle --xc 0 --yc 0 --r 40"; do
+    has "report html" "$T/rec.html" "$h"
+done
+"$B" run dda-circle --r 40 --trace --format csv | grep -c '^[0-9]' >"$T/rows"
+grep -c '^<tr><td>[0-9]' "$T/rec.html" >"$T/html-rows"
+if ! cmp -s "$T/rows" "$T/html-rows" || [ "$(cat "$T/rows")" -lt 100 ]; then
+    echo "FAIL: report html has $(cat "$T/html-rows") trace rows, the trace $(cat "$T/rows")"; fail=1
+fi
+if [ "$(head -c 4 "$T/rec.png" | od -An -c | tr -d ' ')" != "211PNG" ]; then
+    echo "FAIL: report did not write its PNG"; fail=1
+fi
+check "report md" 0 "$B" report 3 --x2 8 --y2 5 --out "$T/rec.md"
+has "report md" "$T/rec.md" "# Experiment 3: Bresenham's line algorithm"
+has "report md" "$T/rec.md" "| 8 | 8 | 5 | - | end |"
+has "report md" "$T/rec.md" "![the output on the 640x480 screen](rec.png)"
+has "report md" "$T/rec.md" "**Q1. Explain Bresenham's algorithm.**"
+check "report, no --out" 2 "$B" report 3
+check "report, .txt" 2 "$B" report 3 --out "$T/rec.txt"
+check "report, bad value" 2 "$B" report 3 --x1 abc --out "$T/rec.md"
+check "report, unknown" 2 "$B" report nothing --out "$T/rec.md"
+
 # No display (auto backend, no DRM or fbdev device): the interactive commands
 # say so and what to do instead, and fail; the kiosk refuses the memory backend.
 nodisplay() { env -u BGI_BACKEND BGI_DRM_DEVICE="$T/no-card" BGI_FBDEV="$T/no-fb" "$@" </dev/null; }

@@ -129,7 +129,11 @@ static int open_graphics(struct bgi *g, int w, int h, int colors)
     }
     bgi_graphdefaults(g);
     bgi_cleardevice(g);
-    if (console && isatty(1))
+    /* On the memory backend only when asked (BGI_TEXTLAYER=1): there stdout
+     * is normally a pipe a test or CI reads, but a snapshot may want the
+     * prompts and answers on the screen, as DOS showed them. */
+    const char *tl = getenv("BGI_TEXTLAYER");
+    if (console ? isatty(1) : tl && !strcmp(tl, "1"))
         attach_textlayer(g);
     return grOk;
 }

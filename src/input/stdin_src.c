@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "input_int.h"
+#include "textlayer.h"
 
 /* Bytes stdio has read from fd 0 and not yet handed out. glibc exposes the
  * read pointers in FILE; elsewhere only poll(2) is consulted, which can miss
@@ -35,7 +36,7 @@ static bool stdio_buffered(FILE *f)
 
 bool bgi_stdin_ready(void)
 {
-    if (stdio_buffered(stdin))
+    if (stdio_buffered(bgi_textlayer_real_stdin()))
         return true;
     struct pollfd p = {.fd = 0, .events = POLLIN};
     int r;
@@ -68,12 +69,13 @@ static int stdin_read(bgi_input_source *s, bgi_keyq *q)
 {
     if (!bgi_keyq_empty(q) || !bgi_stdin_ready())
         return 0;
-    int c = fgetc(stdin);
+    FILE *in = bgi_textlayer_real_stdin(); /* the pipe, even when stdin is the text layer */
+    int c = fgetc(in);
     if (c == EOF) {
-        if (feof(stdin))
+        if (feof(in))
             return -1;
         int err = errno;
-        clearerr(stdin);
+        clearerr(in);
         /* EAGAIN on a non-blocking fd, EINTR: not an end, try again later */
         return err == EAGAIN || err == EWOULDBLOCK || err == EINTR ? 0 : -1;
     }

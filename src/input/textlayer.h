@@ -72,6 +72,10 @@ int bgi_textlayer_cputs(bgi_textlayer *t, const char *s);
 int bgi_textlayer_readline(bgi_textlayer *t);
 
 /* Replaces stdin and stdout (see above). Returns 0 or a negative errno. */
+/* bgi_textlayer_real_stdin - the program's own stdin while a layer has
+ * replaced it (the piped stdin key source reads keys from it, not from the
+ * layer, which reads its lines from those keys), else stdin. */
+FILE *bgi_textlayer_real_stdin(void);
 int bgi_textlayer_attach_stdio(bgi_textlayer *t);
 void bgi_textlayer_detach_stdio(bgi_textlayer *t);
 

@@ -2,7 +2,8 @@
 core_env = environment({'BGI_BACKEND' : 'memory'})
 core_env.set('BGI_FONTDIR', fontdir)
 core_inc = [internal_inc, public_inc, config_inc]
-core_tests = ['init', 'palette', 'keys', 'textkeys', 'viewport', 'badinput', 'behaviour', 'cells']
+core_tests = ['init', 'palette', 'keys', 'textkeys', 'viewport', 'badinput', 'behaviour', 'cells',
+  'memtext']
 foreach t : core_tests
   exe = executable('test-core-' + t, 'test_' + t + '.c',
     include_directories : core_inc,

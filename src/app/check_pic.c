@@ -8,6 +8,7 @@
 #include <barebgi.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "app.h"
 #include "check.h"
@@ -26,7 +27,7 @@ int check_picture(const struct lab_grade *g, const struct lab_result *ref, const
     if (graphresult() != grOk)
         return -1;
     int W = getmaxx() + 1, H = getmaxy() + 1;
-    int top = 16, bottom = H - 30;
+    int top = 16, bottom = H - 52;
     int x0 = g->bbox[0] - 2, y0 = g->bbox[1] - 2, x1 = g->bbox[2] + 2, y1 = g->bbox[3] + 2;
     if (g->bbox[2] < g->bbox[0]) { /* nothing at all: the whole screen */
         x0 = 0;
@@ -46,17 +47,6 @@ int check_picture(const struct lab_grade *g, const struct lab_result *ref, const
         ox = 0;
     if (oy < top)
         oy = top;
-    /* The ideal curve through pixel centres. */
-    setcolor(LIGHTCYAN);
-    const struct lab_shape *s = &ref->ideal;
-#define SX(px) (ox + (int)lround(((px) - x0 + 0.5) * z))
-#define SY(py) (oy + (int)lround(((py) - y0 + 0.5) * z))
-    if (s->kind == LAB_SHAPE_LINE)
-        line(SX(s->x1), SY(s->y1), SX(s->x2), SY(s->y2));
-    else if (s->kind == LAB_SHAPE_ELLIPSE && z * s->rx < 4000 && z * s->ry < 4000)
-        ellipse(SX(s->cx), SY(s->cy), 0, 360, (int)lround(s->rx * z), (int)lround(s->ry * z));
-#undef SX
-#undef SY
     for (int y = y0; y <= y1; y++)
         for (int x = x0; x <= x1; x++) {
             int m = x >= 0 && y >= 0 && x < g->w && y < g->h ? g->map[y * g->w + x] : LAB_MARK_NONE;
@@ -82,6 +72,17 @@ int check_picture(const struct lab_grade *g, const struct lab_result *ref, const
                 line(sx + z - 2, sy + 2, sx + 2, sy + z - 2);
             }
         }
+    /* The ideal curve through pixel centres. */
+    setcolor(LIGHTCYAN);
+    const struct lab_shape *s = &ref->ideal;
+#define SX(px) (ox + (int)lround(((px) - x0 + 0.5) * z))
+#define SY(py) (oy + (int)lround(((py) - y0 + 0.5) * z))
+    if (s->kind == LAB_SHAPE_LINE)
+        line(SX(s->x1), SY(s->y1), SX(s->x2), SY(s->y2));
+    else if (s->kind == LAB_SHAPE_ELLIPSE && z * s->rx < 4000 && z * s->ry < 4000)
+        ellipse(SX(s->cx), SY(s->cy), 0, 360, (int)lround(s->rx * z), (int)lround(s->ry * z));
+#undef SX
+#undef SY
     setfillstyle(SOLID_FILL, BLACK);
     bar(0, 0, W - 1, top - 2);
     bar(0, bottom + 1, W - 1, H - 1);
@@ -90,16 +91,38 @@ int check_picture(const struct lab_grade *g, const struct lab_result *ref, const
     char counts[200];
     snprintf(counts, sizeof counts, "%d pixels drawn, %d missing, %d extra, %d ties, %d other; x %d..%d y %d..%d",
              g->drawn, g->missing, g->extra, g->ties, g->other, x0, x1, y0, y1);
+    /* The first reason, on two lines at most (the rest is in the text). */
+    if (g->nreasons > 0) {
+        const char *why = g->reasons[0];
+        int cols = W / 8 - 1;
+        for (int row = 0; row < 2 && *why; row++) {
+            int n = (int)strlen(why);
+            if (n > cols) {
+                n = cols;
+                while (n > 0 && why[n] != ' ')
+                    n--;
+                if (n == 0)
+                    n = cols;
+            }
+            char line[256];
+            snprintf(line, sizeof line, "%.*s", n < 255 ? n : 255, why);
+            setcolor(g->pass ? LIGHTGREEN : YELLOW);
+            outtextxy(4, bottom + 4 + 10 * row, line);
+            why += n;
+            while (*why == ' ')
+                why++;
+        }
+    }
     setcolor(LIGHTGRAY);
-    outtextxy(4, bottom + 4, counts);
+    outtextxy(4, bottom + 26, counts);
     static const char *const legend[] = { "right", "tie", "missing", "extra", "other drawing", "ideal" };
     static const int colors[] = { WHITE, LIGHTGREEN, LIGHTRED, YELLOW, DARKGRAY, LIGHTCYAN };
     int lx = 4;
     for (int i = 0; i < 6; i++) {
         setfillstyle(SOLID_FILL, colors[i]);
-        bar(lx, bottom + 16, lx + 8, bottom + 24);
+        bar(lx, bottom + 38, lx + 8, bottom + 46);
         setcolor(LIGHTGRAY);
-        outtextxy(lx + 12, bottom + 16, legend[i]);
+        outtextxy(lx + 12, bottom + 38, legend[i]);
         lx += 12 + textwidth(legend[i]) + 16;
     }
     int rc = bgi_snapshot(path);

@@ -175,17 +175,6 @@ static int copy_file(const char *from, const char *to)
     return ok ? 0 : -1;
 }
 
-static void csv_field(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"')
-            fputc('"', f);
-        fputc(*s, f);
-    }
-    fputc('"', f);
-}
-
 static int by_name(const void *a, const void *b)
 {
     return strcmp(*(char *const *)a, *(char *const *)b);
@@ -288,9 +277,9 @@ int check_class(const struct check_spec *spec, const char *dir, const char *cc,
         wrong += rc != 0;
         printf("%-24s %s %d/%d%s%s\n", names[i], verdict, v.passed, v.cases,
                v.first_reason[0] ? "  " : "", v.first_reason);
-        csv_field(csv, names[i]);
+        lab_csv_cell(csv, names[i]);
         fprintf(csv, ",%s,%d,%d,", verdict, v.passed, v.cases);
-        csv_field(csv, v.first_reason);
+        lab_csv_cell(csv, v.first_reason);
         fputc('\n', csv);
         fputs("<tr><td>", html);
         lab_html_text(html, names[i]);

@@ -41,7 +41,7 @@ void lab_md_text(FILE *f, const char *s)
     }
 }
 
-static void csv_cell(FILE *f, const char *s)
+void lab_csv_cell(FILE *f, const char *s)
 {
     if (!strpbrk(s, ",\"\n") && s[0] != ' ' && s[0] != '\0') {
         fputs(s, f);
@@ -78,7 +78,7 @@ static void table_line(FILE *f, const struct lab_line *l, int ncols, enum lab_tr
         case LAB_TRACE_CSV:
             if (c)
                 fputc(',', f);
-            csv_cell(f, cell);
+            lab_csv_cell(f, cell);
             break;
         case LAB_TRACE_MARKDOWN:
             fputs(c ? " " : "| ", f);
@@ -117,7 +117,7 @@ void lab_trace_write(const struct lab_trace *t, FILE *f, enum lab_trace_format f
         }
         if (l->kind == LAB_NOTE) {
             if (fmt == LAB_TRACE_CSV) {
-                csv_cell(f, l->text);
+                lab_csv_cell(f, l->text);
                 fputc('\n', f);
             } else if (fmt == LAB_TRACE_MARKDOWN) {
                 lab_md_text(f, l->text);

@@ -16,5 +16,7 @@ void lab_trace_write(const struct lab_trace *t, FILE *f, enum lab_trace_format f
 /* lab_html_text / lab_md_text - s escaped for HTML or a Markdown table cell. */
 void lab_html_text(FILE *f, const char *s);
 void lab_md_text(FILE *f, const char *s);
+/* lab_csv_cell - s as one CSV cell (quoted when it must be, or is empty). */
+void lab_csv_cell(FILE *f, const char *s);
 
 #endif

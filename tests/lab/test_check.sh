@@ -101,7 +101,8 @@ has "class" "$T/out" "dave                     WRONG 3/8"
 has "class" "$T/out" "2 of 4 programs right"
 hasnt "class" "$T/out" "README"
 lines "class csv" "$T/report/class.csv" "" 5
-has "class csv" "$T/report/class.csv" '"alice.c",RIGHT,8,8,""'
+has "class csv" "$T/report/class.csv" 'alice.c,RIGHT,8,8,""'
+has "class csv" "$T/report/class.csv" 'bob.c,WRONG,3,8,"gentle: the line stays flat at y = 100'
 has "class html" "$T/report/class.html" '<img src="bob.c.png" width="160"'
 has "class html" "$T/report/class.html" '<img src="bob.c-diff.png"'
 for f in alice.c.png bob.c.png bob.c-diff.png dave-diff.png; do

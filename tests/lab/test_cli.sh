@@ -114,15 +114,16 @@ elif [ -f "$GOLDEN" ]; then
 fi
 # --trace --format: CSV and Markdown tables, whole cells.
 check "trace csv" 0 "$B" run bresenham-line --trace --format csv
-has "trace csv" "$T/out" "k,x,y,p,next"
-has "trace csv" "$T/out" "4,3,4,-,end"
+has "trace csv" "$T/out" "k,x,y,p,choice,next pixel"
+has "trace csv" "$T/out" '2,2,2,-2,y only,"(2,3)"'
+has "trace csv" "$T/out" "4,3,4,-,end,-"
 has "trace csv" "$T/out" '"dx = 3, dy = 4: y axis is the major one, steps of +1 and +1"'
 check "trace markdown" 0 "$B" run bresenham-line --trace --format markdown
-has "trace markdown" "$T/out" "| ---: | ---: | ---: | ---: | ---: |"
-has "trace markdown" "$T/out" "| 3 | 2 | 3 | 4 | both |"
+has "trace markdown" "$T/out" "| ---: | ---: | ---: | ---: | ---: | ---: |"
+has "trace markdown" "$T/out" "| 3 | 2 | 3 | 4 | both | (3,4) |"
 has "trace markdown" "$T/out" "p0 = 2\*dx - dy = 2"
 check "trace text" 0 "$B" run bresenham-line --trace --format text
-has "trace text" "$T/out" "3 | 2 | 3 |  4 |   both"
+has "trace text" "$T/out" "3 | 2 | 3 |  4 | both   |      (3,4)"
 check "bad format" 2 "$B" run bresenham-line --trace --format xml
 has "bad format" "$T/err" "--format: 'xml' is not one of text, csv, markdown"
 check "format without trace" 2 "$B" run bresenham-line --format csv
@@ -146,7 +147,7 @@ if [ "$(head -c 4 "$T/rec.png" | od -An -c | tr -d ' ')" != "211PNG" ]; then
 fi
 check "report md" 0 "$B" report 3 --x2 8 --y2 5 --out "$T/rec.md"
 has "report md" "$T/rec.md" "# Experiment 3: Bresenham's line algorithm"
-has "report md" "$T/rec.md" "| 8 | 8 | 5 | - | end |"
+has "report md" "$T/rec.md" "| 8 | 8 | 5 | - | end | - |"
 has "report md" "$T/rec.md" "![the output on the 640x480 screen](rec.png)"
 has "report md" "$T/rec.md" "**Q1. Explain Bresenham's algorithm.**"
 check "report, no --out" 2 "$B" report 3

@@ -53,6 +53,7 @@ subdir('src/display')
 subdir('src/input')
 subdir('src/console')
 subdir('src/bgi')
+subdir('src/imageio')
 subdir('src/compat')
 
 mapfile = files('src/barebgi.sym')

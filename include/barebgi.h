@@ -139,6 +139,41 @@ unsigned bgi_imagesize(struct bgi *g, int left, int top, int right, int bottom);
 void bgi_getimage(struct bgi *g, int left, int top, int right, int bottom, void *bitmap);
 void bgi_putimage(struct bgi *g, int left, int top, const void *bitmap, int op);
 
+/* ---- image files: PNG (libpng), PPM/PGM (netpbm grammar), BMP ----
+ * One loader for the library (readimagefile) and bgilab (image-ops). The
+ * kind is told by the first bytes: PNG (any colour type and depth; 16-bit
+ * files without gAMA/sRGB taken as sRGB, alpha composed over black), PPM
+ * P3/P6 and PGM P2/P5 (maxval 1..65535), BMP 8-bit (palette), 24- and
+ * 32-bit uncompressed, bottom-up or top-down. Functions return 0 or a
+ * negative errno with one line in err (when not NULL) saying why: -ENOENT
+ * and such from open, -EISDIR, -EINVAL for a FIFO, device or socket (said
+ * what it is: the file is opened without blocking and checked first) or a
+ * malformed or unsupported file, -EFBIG over BGI_IMAGE_MAX pixels a side,
+ * -ENOMEM. */
+#define BGI_IMAGE_MAX 4096
+struct bgi_rgb_image {
+    int w, h;
+    unsigned char *rgb; /* w * h * 3 bytes: R, G, B, rows top first; free with bgi_image_free */
+};
+int bgi_image_load(const char *path, struct bgi_rgb_image *im, char *err, size_t errlen);
+int bgi_image_decode(const void *buf, size_t len, struct bgi_rgb_image *im, char *err, size_t errlen);
+/* bgi_image_save - by the name's extension: .bmp (24-bit), .png, .ppm (P6); any other: -EINVAL. */
+int bgi_image_save(const char *path, const struct bgi_rgb_image *im, char *err, size_t errlen);
+void bgi_image_free(struct bgi_rgb_image *im);
+/* WinBGIm's readimagefile: the image scaled (nearest pixel) to fill the
+ * rectangle (corners in any order, viewport coordinates, clipped); right or
+ * bottom INT_MAX: the image's own width / height. On error graphresult is
+ * grFileNotFound (no such file), grIOerror (unreadable or malformed, or not
+ * a regular file), grNoLoadMem; nothing is drawn and the reason is logged.
+ * Returns the graphresult code. */
+int bgi_readimagefile(struct bgi *g, const char *path, int left, int top, int right, int bottom);
+/* WinBGIm's writeimagefile: the rectangle (clipped to the screen; right or
+ * bottom INT_MAX: to its edge) of the active page (active != 0) or the
+ * visual one, as the screen shows it, to path: .png, .ppm, else BMP (as
+ * WinBGIm writes; a name with another extension is said). grIOerror or
+ * grError when it cannot be written. Returns the graphresult code. */
+int bgi_writeimagefile(struct bgi *g, const char *path, int left, int top, int right, int bottom, int active);
+
 /* Keyboard and time on context g (conio.h / dos.h counterparts). */
 int bgi_getch(struct bgi *g);
 int bgi_kbhit(struct bgi *g);

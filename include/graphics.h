@@ -291,7 +291,7 @@ void setusercharsize(int multx, int divx, int multy, int divy);
 void gettextsettings(struct textsettingstype *texttypeinfo);
 int textheight(const char *textstring);
 int textwidth(const char *textstring);
-/* installuserfont - a Hershey .jhf file; returns the new font number or an error code. */
+/* installuserfont - a Borland .CHR or Hershey .jhf file; returns the new font number or an error code. */
 int installuserfont(const char *name);
 
 /* ==== viewport and pages ==== */
@@ -331,6 +331,21 @@ unsigned imagesize(int left, int top, int right, int bottom);
 void getimage(int left, int top, int right, int bottom, void *bitmap);
 /* putimage - op COPY_PUT, XOR_PUT, OR_PUT, AND_PUT, NOT_PUT on colour values; clipped. */
 void putimage(int left, int top, const void *bitmap, int op);
+
+/* ==== WinBGIm image files: PNG, PPM/PGM and BMP (details at bgi_readimagefile in barebgi.h) ====
+ * readimagefile - the image scaled to the rectangle (right/bottom INT_MAX:
+ * its own size); a missing or bad file sets graphresult and draws nothing.
+ * writeimagefile - the rectangle of the active (or visual) page to .png,
+ * .ppm, else BMP. hwnd is accepted and ignored (one window). */
+#ifdef __cplusplus
+void readimagefile(const char *filename = 0, int left = 0, int top = 0, int right = 0x7fffffff,
+                   int bottom = 0x7fffffff);
+void writeimagefile(const char *filename = 0, int left = 0, int top = 0, int right = 0x7fffffff,
+                    int bottom = 0x7fffffff, int active = 1, void *hwnd = 0);
+#else
+void readimagefile(const char *filename, int left, int top, int right, int bottom);
+void writeimagefile(const char *filename, int left, int top, int right, int bottom, int active, void *hwnd);
+#endif
 
 /* ==== WinBGIm mouse (evdev pointers; without one nothing is ever clicked) ==== */
 #define WM_MOUSEMOVE 0x0200

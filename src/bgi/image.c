@@ -104,11 +104,15 @@ BGI_EXPORT void bgi_putimage(struct bgi *g, int left, int top, const void *bitma
         return;
     }
     const bgi_cell *src = (const bgi_cell *)((const unsigned char *)bitmap + sizeof hd);
+    bgi_put_cells(g, bgi_cx(g, left), bgi_cy(g, top), hd.w, hd.h, src, op);
+}
+
+void bgi_put_cells(struct bgi *g, int64_t x0, int64_t y0, int64_t w, int64_t h, const bgi_cell *src, int op)
+{
     bgi_rect clip = bgi_clip(g);
-    int64_t x0 = bgi_cx(g, left), y0 = bgi_cy(g, top);
     int64_t cx0 = x0 < clip.x0 ? clip.x0 : x0, cy0 = y0 < clip.y0 ? clip.y0 : y0;
-    int64_t cx1 = x0 + hd.w - 1 > clip.x1 ? clip.x1 : x0 + hd.w - 1;
-    int64_t cy1 = y0 + hd.h - 1 > clip.y1 ? clip.y1 : y0 + hd.h - 1;
+    int64_t cx1 = x0 + w - 1 > clip.x1 ? clip.x1 : x0 + w - 1;
+    int64_t cy1 = y0 + h - 1 > clip.y1 ? clip.y1 : y0 + h - 1;
     if (cx0 > cx1 || cy0 > cy1)
         return;
     bgi_canvas *c = bgi_active(g);
@@ -117,7 +121,7 @@ BGI_EXPORT void bgi_putimage(struct bgi *g, int left, int top, const void *bitma
      * need 32-bit cells (true colours): then the page is widened first. */
     bool wide = c->wide;
     for (int64_t y = cy0; !wide && y <= cy1; y++) {
-        const bgi_cell *s = src + (y - y0) * hd.w;
+        const bgi_cell *s = src + (y - y0) * w;
         for (int64_t x = cx0; x <= cx1; x++)
             if (!bgi_cell_narrow(s[x - x0])) {
                 if (bgi_canvas_widen(c) < 0) {
@@ -129,7 +133,7 @@ BGI_EXPORT void bgi_putimage(struct bgi *g, int left, int top, const void *bitma
             }
     }
     for (int64_t y = cy0; y <= cy1; y++) {
-        const bgi_cell *s = src + (y - y0) * hd.w;
+        const bgi_cell *s = src + (y - y0) * w;
         if (wide) {
             bgi_cell *d = bgi_canvas_row32(c, (int)y);
             if (op == COPY_PUT) {

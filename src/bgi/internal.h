@@ -85,6 +85,11 @@ struct bgi_fonts *bgi_fonts_new(void);
 void bgi_fonts_free(struct bgi_fonts *fonts);
 void bgi_fonts_set_driver_dir(struct bgi_fonts *fonts, const char *path);
 
+/* putimage's work (image.c): w x h cells (w, h < 2^31) with their top left
+ * at canvas (x0, y0), combined by op, clipped to the viewport; widens a byte
+ * page for true colours. Also readimagefile's. */
+void bgi_put_cells(struct bgi *g, int64_t x0, int64_t y0, int64_t w, int64_t h, const bgi_cell *src, int op);
+
 /* Shared by draw.c and fill.c. */
 void bgi_outline_rect(struct bgi *g, int64_t l, int64_t t, int64_t r, int64_t b);
 int64_t *bgi_poly_points(struct bgi *g, int n, const int *pts);

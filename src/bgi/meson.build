@@ -1,2 +1,2 @@
 lib_sources += files('log.c', 'state.c', 'errors.c', 'modes.c', 'palette.c', 'init.c', 'present.c',
-  'keys.c', 'draw.c', 'fill.c', 'viewport.c', 'image.c', 'snapshot.c')
+  'keys.c', 'draw.c', 'fill.c', 'viewport.c', 'image.c', 'imagefile_calls.c', 'snapshot.c')

@@ -119,6 +119,12 @@ BGI_EXPORT int getpalettesize(void) { return bgi_getpalettesize(G); }
 BGI_EXPORT unsigned imagesize(int l, int t, int r, int b) { return bgi_imagesize(G, l, t, r, b); }
 BGI_EXPORT void getimage(int l, int t, int r, int b, void *bitmap) { bgi_getimage(G, l, t, r, b, bitmap); }
 BGI_EXPORT void putimage(int l, int t, const void *bitmap, int op) { bgi_putimage(G, l, t, bitmap, op); }
+BGI_EXPORT void readimagefile(const char *f, int l, int t, int r, int b) { bgi_readimagefile(G, f, l, t, r, b); }
+BGI_EXPORT void writeimagefile(const char *f, int l, int t, int r, int b, int active, void *hwnd)
+{
+    (void)hwnd;
+    bgi_writeimagefile(G, f, l, t, r, b, active);
+}
 
 BGI_EXPORT int getch(void) { return bgi_getch(G); }
 BGI_EXPORT int kbhit(void) { return bgi_kbhit(G); }

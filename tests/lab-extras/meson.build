@@ -3,7 +3,7 @@ extras_test_inc = [lab_extras_inc, include_directories('.')]
 foreach t : ['colorspace', 'image', 'motion']
   exe = executable('test_' + t, 'test_' + t + '.c', lab_extras_pure,
     include_directories : extras_test_inc,
-    dependencies : [m_dep, png_dep])
+    dependencies : [barebgi_static_dep, m_dep, png_dep])
   test('extras-' + t, exe, suite : 'lab-extras', workdir : meson.current_build_dir())
 endforeach
 

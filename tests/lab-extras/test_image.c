@@ -6,6 +6,8 @@
 #include <png.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "image.h"
@@ -166,7 +168,7 @@ static void files(void)
     char err[256];
 
     make(&a);
-    CHECK(lab_image_write_ppm(&a, "t-binary.ppm") == 0, "write P6");
+    CHECK(lab_image_save(&a, "t-binary.ppm", err, sizeof err) == 0, "write P6: %s", err);
     CHECK(lab_image_load(&b, "t-binary.ppm", err, sizeof err) == 0 && same(&a, &b), "P6 round trip: %s", err);
     lab_image_free(&b);
 
@@ -197,7 +199,23 @@ static void files(void)
     write_text("t-bad.ppm", "P6 0 5 255 ");
     CHECK(lab_image_load(&b, "t-bad.ppm", err, sizeof err) < 0, "width 0");
     write_text("t-gray.pgm", "P5 1 1 255 x");
-    CHECK(lab_image_load(&b, "t-gray.pgm", err, sizeof err) < 0, "PGM is not read as colour");
+    CHECK(lab_image_load(&b, "t-gray.pgm", err, sizeof err) == 0 && px_is(&b, 0, 0, 'x', 'x', 'x'),
+          "PGM read as grey: %s", err);
+    lab_image_free(&b);
+    /* the netpbm grammar (issue 12): whitespace after the magic number; a
+     * comment right after maxval ends the header at its line end */
+    write_text("t-p64.ppm", "P64 4 255\n0123456789abcdef0123456789abcdef0123456789abcdef");
+    CHECK(lab_image_load(&b, "t-p64.ppm", err, sizeof err) < 0 && b.rgb == NULL, "P64 4 255 accepted");
+    write_text("t-hash.ppm", "P6 1 1 255#comment\nABC");
+    CHECK(lab_image_load(&b, "t-hash.ppm", err, sizeof err) == 0 && px_is(&b, 0, 0, 'A', 'B', 'C'),
+          "comment after maxval read as pixels: %s", err);
+    lab_image_free(&b);
+    /* what BGILAB_IMAGE names may be a FIFO: refused at once, said what it is */
+    unlink("t-fifo");
+    CHECK(mkfifo("t-fifo", 0600) == 0, "mkfifo");
+    alarm(10); /* blocking would end the test (SIGALRM) instead of stalling the suite */
+    CHECK(lab_image_load(&b, "t-fifo", err, sizeof err) < 0 && strstr(err, "FIFO") != NULL, "FIFO: %s", err);
+    alarm(0);
     write_text("t-text.txt", "hello world");
     CHECK(lab_image_load(&b, "t-text.txt", err, sizeof err) < 0, "not an image");
     CHECK(lab_image_load(&b, "no-such-file.png", err, sizeof err) == -ENOENT, "missing file");

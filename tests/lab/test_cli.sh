@@ -95,9 +95,12 @@ check "image directory" 2 "$B" run image-ops --source file --file "$T" --trace
 has "image directory" "$T/err" "--file: cannot read '$T': Is a directory"
 printf 'hello' >"$T/junk.png"
 check "image junk" 2 "$B" run image-ops --source file --file "$T/junk.png" --trace
-has "image junk" "$T/err" "neither PNG nor PPM"
+has "image junk" "$T/err" "not a PNG, PPM, PGM or BMP image"
 check "image no file" 2 env -u BGILAB_IMAGE "$B" run image-ops --source file --trace
-has "image no file" "$T/err" "name the PNG or PPM with --file PATH"
+has "image no file" "$T/err" "name the PNG, PPM/PGM or BMP with --file PATH"
+mkfifo "$T/fifo"
+check "image env fifo" 2 env BGILAB_IMAGE="$T/fifo" "$B" run image-ops --source file --trace
+has "image env fifo" "$T/err" "$T/fifo is a FIFO (named pipe), not an image file"
 check "image env fallback" 0 env BGILAB_IMAGE="$T/white.ppm" "$B" run image-ops --source file --trace
 has "image env fallback" "$T/out" "input 4x3"
 check "image help" 0 "$B" run image-ops --help

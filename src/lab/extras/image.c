@@ -1,28 +1,16 @@
 /*
- * image.c - RGB images: PPM reading and writing (our own), PNG reading
- * (libpng's simplified API), test pictures and the basic operations.
+ * image.c - RGB images: loading and saving through the library's image
+ * files (barebgi.h: PNG, PPM/PGM, BMP), test pictures and the basic
+ * operations.
  */
 #include <errno.h>
 #include <math.h>
-#include <png.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "barebgi.h"
 #include "image.h"
-
-static int say(char *err, size_t len, int code, const char *fmt, ...)
-{
-    va_list ap;
-
-    if (err && len) {
-        va_start(ap, fmt);
-        vsnprintf(err, len, fmt, ap);
-        va_end(ap);
-    }
-    return code;
-}
 
 int lab_image_new(struct lab_image *im, int w, int h)
 {
@@ -45,158 +33,22 @@ void lab_image_free(struct lab_image *im)
     im->w = im->h = 0;
 }
 
-/* ---- PPM ---- */
-
-/* Next header number: skips whitespace and # comments. -1 if none. */
-static long ppm_number(FILE *f)
-{
-    int c;
-    long v = 0;
-
-    do {
-        c = fgetc(f);
-        if (c == '#')
-            while (c != '\n' && c != EOF)
-                c = fgetc(f);
-    } while (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f');
-    if (c < '0' || c > '9')
-        return -1;
-    while (c >= '0' && c <= '9') {
-        v = v * 10 + (c - '0');
-        if (v > 1000000)
-            return -1;
-        c = fgetc(f);
-    }
-    if (c != EOF && c != ' ' && c != '\t' && c != '\n' && c != '\r' && c != '\v' && c != '\f' &&
-        c != '#')
-        return -1;
-    if (c == '#')
-        ungetc(c, f);
-    return v;
-}
-
-int lab_image_read_ppm(struct lab_image *im, const char *path, char *err, size_t errlen)
-{
-    FILE *f = fopen(path, "rb");
-    long w, h, maxval;
-    int binary, rc;
-
-    im->w = im->h = 0;
-    im->rgb = NULL;
-    if (!f)
-        return say(err, errlen, -errno, "%s: %s", path, strerror(errno));
-    if (fgetc(f) != 'P') {
-        fclose(f);
-        return say(err, errlen, -EINVAL, "%s: not a PPM file (no P3/P6 signature)", path);
-    }
-    switch (fgetc(f)) {
-    case '3': binary = 0; break;
-    case '6': binary = 1; break;
-    default:
-        fclose(f);
-        return say(err, errlen, -EINVAL, "%s: only colour PPM (P3 or P6) is read", path);
-    }
-    w = ppm_number(f);
-    h = ppm_number(f);
-    maxval = ppm_number(f);
-    if (w < 1 || h < 1 || w > LAB_IMAGE_MAX || h > LAB_IMAGE_MAX || maxval < 1 || maxval > 65535) {
-        fclose(f);
-        return say(err, errlen, -EINVAL, "%s: bad PPM header (size 1..%d, maxval 1..65535)", path,
-                   LAB_IMAGE_MAX);
-    }
-    rc = lab_image_new(im, (int)w, (int)h);
-    if (rc) {
-        fclose(f);
-        return say(err, errlen, rc, "%s: out of memory", path);
-    }
-    for (size_t i = 0; i < (size_t)w * h * 3; i++) {
-        long v;
-        if (!binary) {
-            v = ppm_number(f);
-        } else if (maxval < 256) {
-            int c = fgetc(f);
-            v = c == EOF ? -1 : c;
-        } else {
-            int hi = fgetc(f), lo = fgetc(f);
-            v = hi == EOF || lo == EOF ? -1 : hi << 8 | lo;
-        }
-        if (v < 0 || v > maxval) {
-            fclose(f);
-            lab_image_free(im);
-            return say(err, errlen, -EINVAL, "%s: pixel data %s at sample %zu", path,
-                       v < 0 ? "ends early or is not a number" : "above maxval", i);
-        }
-        im->rgb[i] = (unsigned char)((v * 255 + maxval / 2) / maxval);
-    }
-    fclose(f);
-    return 0;
-}
-
-int lab_image_write_ppm(const struct lab_image *im, const char *path)
-{
-    FILE *f = fopen(path, "wb");
-    size_t n = (size_t)im->w * im->h * 3;
-
-    if (!f)
-        return -errno;
-    fprintf(f, "P6\n%d %d\n255\n", im->w, im->h);
-    if (fwrite(im->rgb, 1, n, f) != n) {
-        fclose(f);
-        return -EIO;
-    }
-    return fclose(f) ? -errno : 0;
-}
-
-/* ---- PNG ---- */
-
-int lab_image_read_png(struct lab_image *im, const char *path, char *err, size_t errlen)
-{
-    png_image png;
-    int rc;
-
-    im->w = im->h = 0;
-    im->rgb = NULL;
-    memset(&png, 0, sizeof png);
-    png.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&png, path))
-        return say(err, errlen, -EINVAL, "%s: %s", path, png.message);
-    png.format = PNG_FORMAT_RGB; /* libpng composes alpha over black and expands palettes */
-    if (png.width < 1 || png.height < 1 || png.width > LAB_IMAGE_MAX || png.height > LAB_IMAGE_MAX) {
-        png_image_free(&png);
-        return say(err, errlen, -EINVAL, "%s: %ux%u is larger than %d pixels a side", path,
-                   png.width, png.height, LAB_IMAGE_MAX);
-    }
-    rc = lab_image_new(im, (int)png.width, (int)png.height);
-    if (rc) {
-        png_image_free(&png);
-        return say(err, errlen, rc, "%s: out of memory", path);
-    }
-    if (!png_image_finish_read(&png, NULL, im->rgb, 0, NULL)) {
-        lab_image_free(im);
-        rc = say(err, errlen, -EINVAL, "%s: %s", path, png.message);
-        png_image_free(&png);
-        return rc;
-    }
-    return 0;
-}
+/* ---- files: the library's one loader and writer (PNG, PPM/PGM, BMP) ---- */
 
 int lab_image_load(struct lab_image *im, const char *path, char *err, size_t errlen)
 {
-    unsigned char sig[8] = { 0 };
-    FILE *f = fopen(path, "rb");
-    size_t n;
+    struct bgi_rgb_image r;
+    int rc = bgi_image_load(path, &r, err, errlen);
+    im->w = r.w;
+    im->h = r.h;
+    im->rgb = r.rgb; /* malloc'ed by the library: lab_image_free frees it */
+    return rc;
+}
 
-    im->w = im->h = 0;
-    im->rgb = NULL;
-    if (!f)
-        return say(err, errlen, -errno, "%s: %s", path, strerror(errno));
-    n = fread(sig, 1, sizeof sig, f);
-    fclose(f);
-    if (n == 8 && png_sig_cmp(sig, 0, 8) == 0)
-        return lab_image_read_png(im, path, err, errlen);
-    if (n >= 2 && sig[0] == 'P')
-        return lab_image_read_ppm(im, path, err, errlen);
-    return say(err, errlen, -EINVAL, "%s: neither PNG nor PPM", path);
+int lab_image_save(const struct lab_image *im, const char *path, char *err, size_t errlen)
+{
+    struct bgi_rgb_image r = { im->w, im->h, im->rgb };
+    return bgi_image_save(path, &r, err, errlen);
 }
 
 /* ---- test pictures ---- */

@@ -10,7 +10,7 @@
 
 #include <stddef.h>
 
-#define LAB_IMAGE_MAX 4096 /* largest width or height loaded */
+#define LAB_IMAGE_MAX 4096 /* largest width or height loaded (BGI_IMAGE_MAX) */
 
 struct lab_image {
     int w, h;
@@ -25,13 +25,12 @@ static inline unsigned char *lab_px(const struct lab_image *im, int x, int y)
     return im->rgb + ((size_t)y * im->w + x) * 3;
 }
 
-/* lab_image_load - a PPM (P3 or P6, maxval 1..65535, scaled to 8 bits) or
- * a PNG (any colour type, through libpng), chosen by the file's first bytes. */
+/* lab_image_load - a PNG, PPM/PGM or BMP through the library's loader
+ * (bgi_image_load, barebgi.h: the kind by the first bytes; a FIFO or
+ * device is refused without blocking). */
 int lab_image_load(struct lab_image *im, const char *path, char *err, size_t errlen);
-int lab_image_read_ppm(struct lab_image *im, const char *path, char *err, size_t errlen);
-int lab_image_read_png(struct lab_image *im, const char *path, char *err, size_t errlen);
-/* lab_image_write_ppm - binary P6. */
-int lab_image_write_ppm(const struct lab_image *im, const char *path);
+/* lab_image_save - .png, .ppm or .bmp by the name (bgi_image_save). */
+int lab_image_save(const struct lab_image *im, const char *path, char *err, size_t errlen);
 
 /* Built-in test pictures: colour bars over a grey ramp, and shapes. */
 int lab_image_sample(struct lab_image *im, int which, int w, int h);

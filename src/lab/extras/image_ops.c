@@ -1,7 +1,7 @@
 /*
  * image_ops.c - Syllabus extra S11 (syllabus item 11): basic operations on an image.
  *
- * The picture is a built-in test image or a PNG/PPM file; the operation
+ * The picture is a built-in test image or a PNG, PPM/PGM or BMP file; the operation
  * (negative, grey scale, brightness, contrast, threshold, flips, rotations,
  * crop, histogram) makes a new image, shown beside the original in true
  * colour with the grey-level histograms of both below.
@@ -24,7 +24,7 @@ enum { OP_NEGATIVE, OP_GRAY, OP_BRIGHT, OP_CONTRAST, OP_THRESHOLD, OP_FLIPH, OP_
 
 static const struct lab_param params[] = {
     { "source", LAB_CHOICE, 0, 0, "scene", "scene|bars|file",
-      "built-in scene or colour bars, or the PNG/PPM of --file", 0, 0 },
+      "built-in scene or colour bars, or the PNG, PPM/PGM or BMP of --file", 0, 0 },
     { "op", LAB_CHOICE, 0, 0, "negative",
       "negative|grayscale|brightness|contrast|threshold|flip-h|flip-v|rotate90|rotate180|"
       "rotate270|crop|histogram",
@@ -37,7 +37,7 @@ static const struct lab_param params[] = {
     { "crop-w", LAB_INT, 1, LAB_IMAGE_MAX, "120", NULL, "width of the crop", 0, 0 },
     { "crop-h", LAB_INT, 1, LAB_IMAGE_MAX, "90", NULL, "height of the crop", 0, 0 },
     { "file", LAB_FILE, 0, 0, "", NULL,
-      "the PNG or PPM read with --source file (default: $BGILAB_IMAGE)", 0, 0 },
+      "the PNG, PPM/PGM or BMP read with --source file (default: $BGILAB_IMAGE)", 0, 0 },
 };
 
 struct images {
@@ -79,7 +79,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         if (!path[0])
             path = getenv("BGILAB_IMAGE");
         if (!path || !*path)
-            return lab_fail(r, "--source file: name the PNG or PPM with --file PATH");
+            return lab_fail(r, "--source file: name the PNG, PPM/PGM or BMP with --file PATH");
         if (lab_image_load(&d->in, path, err, sizeof err))
             return lab_fail(r, "%s", err);
     }

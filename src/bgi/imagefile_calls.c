@@ -51,9 +51,20 @@ BGI_EXPORT int bgi_readimagefile(struct bgi *g, const char *path, int left, int 
         bgi_seterr(g, result_of(rc));
         return result_of(rc);
     }
+    rc = bgi_draw_rgb(g, &im, left, top, right, bottom);
+    if (rc != grOk) {
+        bgi_log_info("readimagefile: %s: out of memory", path);
+        bgi_seterr(g, rc);
+    }
+    bgi_image_free(&im);
+    return rc;
+}
+
+int bgi_draw_rgb(struct bgi *g, const struct bgi_rgb_image *im, int left, int top, int right, int bottom)
+{
     int64_t x0, y0, w, h;
-    span(left, right, im.w, &x0, &w);
-    span(top, bottom, im.h, &y0, &h);
+    span(left, right, im->w, &x0, &w);
+    span(top, bottom, im->h, &y0, &h);
     x0 = bgi_cx(g, (int)x0);
     y0 = bgi_cy(g, (int)y0);
     /* only the part inside the clip is made, one cell per screen pixel,
@@ -61,29 +72,22 @@ BGI_EXPORT int bgi_readimagefile(struct bgi *g, const char *path, int left, int 
     bgi_rect clip = bgi_clip(g);
     int64_t vx0 = x0 > clip.x0 ? x0 : clip.x0, vy0 = y0 > clip.y0 ? y0 : clip.y0;
     int64_t vx1 = x0 + w - 1 < clip.x1 ? x0 + w - 1 : clip.x1, vy1 = y0 + h - 1 < clip.y1 ? y0 + h - 1 : clip.y1;
-    if (vx0 > vx1 || vy0 > vy1) {
-        bgi_image_free(&im);
+    if (vx0 > vx1 || vy0 > vy1)
         return grOk;
-    }
     int64_t vw = vx1 - vx0 + 1, vh = vy1 - vy0 + 1;
     bgi_cell *cells = malloc((size_t)vw * (size_t)vh * sizeof *cells);
-    if (!cells) {
-        bgi_image_free(&im);
-        bgi_log_info("readimagefile: %s: out of memory", path);
-        bgi_seterr(g, grNoLoadMem);
+    if (!cells)
         return grNoLoadMem;
-    }
     for (int64_t y = 0; y < vh; y++) {
-        int64_t sy = ((2 * (vy0 + y - y0) + 1) * im.h) / (2 * h);
+        int64_t sy = ((2 * (vy0 + y - y0) + 1) * im->h) / (2 * h);
         for (int64_t x = 0; x < vw; x++) {
-            int64_t sx = ((2 * (vx0 + x - x0) + 1) * im.w) / (2 * w);
-            const unsigned char *p = im.rgb + ((size_t)sy * (size_t)im.w + (size_t)sx) * 3;
+            int64_t sx = ((2 * (vx0 + x - x0) + 1) * im->w) / (2 * w);
+            const unsigned char *p = im->rgb + ((size_t)sy * (size_t)im->w + (size_t)sx) * 3;
             cells[y * vw + x] = (bgi_cell)COLOR(p[0], p[1], p[2]);
         }
     }
     bgi_put_cells(g, vx0, vy0, vw, vh, cells, COPY_PUT);
     free(cells);
-    bgi_image_free(&im);
     return grOk;
 }
 

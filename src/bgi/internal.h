@@ -90,6 +90,12 @@ void bgi_fonts_set_driver_dir(struct bgi_fonts *fonts, const char *path);
  * page for true colours. Also readimagefile's. */
 void bgi_put_cells(struct bgi *g, int64_t x0, int64_t y0, int64_t w, int64_t h, const bgi_cell *src, int op);
 
+/* readimagefile's drawing (imagefile_calls.c): im scaled to the rectangle
+ * (right/bottom INT_MAX: its own size), viewport-relative, clipped. grOk or
+ * grNoLoadMem. Also the image fuzzer's. */
+struct bgi_rgb_image;
+int bgi_draw_rgb(struct bgi *g, const struct bgi_rgb_image *im, int left, int top, int right, int bottom);
+
 /* Shared by draw.c and fill.c. */
 void bgi_outline_rect(struct bgi *g, int64_t l, int64_t t, int64_t r, int64_t b);
 int64_t *bgi_poly_points(struct bgi *g, int n, const int *pts);

@@ -6,19 +6,24 @@
  */
 #include <stddef.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "fuzz.h"
 #include "graphics.h"
 #include "text/text.h"
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     bgi_stroke_font *f = NULL;
     char name[5];
-    if (bgi_chr_load(data, size, &f, name) != grOk)
+    int r = bgi_chr_load(data, size, &f, name);
+    if ((r == grOk) != (f != NULL) || (r != grOk && r != grInvalidFont && r != grNoFontMem))
+        abort(); /* a font exactly when the result says so, and only Borland's codes */
+    if (!f)
         return 0;
+    if (f->cap < 1 || f->dec > 0)
+        abort(); /* the metrics the parser promises */
     static const unsigned char text[] = "AZaz09 !~\x01\x7f\x80\xff";
     size_t n = sizeof text - 1;
     bgi_canvas page;
@@ -32,8 +37,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     pen.thickness = 1;
     pen.op = BGI_OP_COPY;
     bgi_rect clip = { 0, 0, 63, 47 }, inner = { 10, 10, 30, 20 };
-    for (int size = 1; size <= 10; size += 3) {
-        bgi_stroke_scale sc = bgi_stroke_scale_size(size);
+    for (int cs = 1; cs <= 10; cs += 3) {
+        bgi_stroke_scale sc = bgi_stroke_scale_size(cs);
         (void)bgi_stroke_text_width(f, text, n, sc);
         (void)bgi_stroke_text_height(f, sc);
         bgi_stroke_draw(&page, clip, f, -5, 3, text, n, sc, 0, &pen);

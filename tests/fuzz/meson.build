@@ -6,6 +6,8 @@ fuzz_targets = {
   'jhf' : files('fuzz_jhf.c'),
   'script' : files('fuzz_script.c'),
   'api' : files('fuzz_api.c'),
+  'chr' : files('fuzz_chr.c'),
+  'image' : files('fuzz_image.c'),
 }
 fuzz_target_deps = {}
 # seeds outside the repo (read only), e.g. the installed fonts

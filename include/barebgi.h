@@ -42,6 +42,10 @@ int bgi_snapshot(const char *path);
 int bgi_snapshot_ctx(struct bgi *g, const char *path);
 /* bgi_backend_name - "drm", "fbdev" or "memory"; NULL outside graphics mode. */
 const char *bgi_backend_name(void);
+/* bgi_display_size - the device's size in pixels (w, h), which a larger
+ * logical screen can fill (initwindow(w, h)); on the memory backend the
+ * logical size. Returns 0, or -ENODEV outside graphics mode. */
+int bgi_display_size(int *w, int *h);
 /* bgi_clock_ms - milliseconds of (virtual, on the memory backend) time since initgraph. */
 unsigned long bgi_clock_ms(void);
 /* bgi_input_script - queues keys as BGI_INPUT does (same syntax). Returns 0 or -EINVAL. */

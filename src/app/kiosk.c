@@ -14,48 +14,72 @@
 
 #include "app.h"
 #include "play.h"
-
-static void footer(const char *text)
-{
-    setfillstyle(SOLID_FILL, BLUE);
-    bar(0, getmaxy() - 11, getmaxx(), getmaxy());
-    setcolor(WHITE);
-    settextjustify(LEFT_TEXT, TOP_TEXT);
-    outtextxy(4, getmaxy() - 9, text);
-}
+#include "ui.h"
 
 static void draw_menu(int sel)
 {
     graphdefaults();
     cleardevice();
     setcolor(YELLOW);
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, 2);
-    outtextxy(16, 8, "Computer Graphics Lab");
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 2 * ui_scale());
+    outtextxy(U(16), U(8), "Computer Graphics Lab");
     int n = lab_module_count();
-    int per = (getmaxy() - 60) / 14;
+    int per = (getmaxy() - U(60)) / U(14);
     int first = sel >= per ? sel - per + 1 : 0;
     for (int i = first; i < n && i < first + per; i++) {
         const struct lab_module *m = lab_module_at(i);
-        int y = 40 + (i - first) * 14;
+        int y = U(40) + (i - first) * U(14);
         if (i == sel) {
             setfillstyle(SOLID_FILL, CYAN);
-            bar(12, y - 3, getmaxx() - 12, y + 10);
+            bar(U(12), y - U(3), getmaxx() - U(12), y + U(10));
         }
-        lab_label(20, y, i == sel ? BLACK : LIGHTGRAY, "%5s  %s", m->number, m->title);
+        ui_text(U(20), y, i == sel ? BLACK : LIGHTGRAY, "%5s  %s", m->number, m->title);
     }
-    footer("Up/Down choose   Enter open   H help   Esc quit");
+    ui_footer("Up/Down choose   Enter open   H help   Esc quit");
 }
 
-/* Edits buf in place on the form line; returns 1 accepted, 0 cancelled, -1 timeout. */
-static int edit_line(int x, int y, char *buf, size_t len)
+/* The form's layout: line i (0 is Run) at form_y(i); values from VALUE_X. */
+static int form_y(int i) { return U(30) + i * U(16); }
+#define VALUE_X U(20 + 11 * 8)
+
+/* What a parameter accepts, shown beside its value. */
+static void accepted(const struct lab_param *p, char *buf, size_t len)
+{
+    switch (p->type) {
+    case LAB_INT:
+    case LAB_REAL:
+        snprintf(buf, len, "%s %g..%g", p->type == LAB_INT ? "integer" : "number", p->min, p->max);
+        break;
+    case LAB_CHOICE:
+        snprintf(buf, len, "<- -> to choose");
+        break;
+    case LAB_POINTS:
+        snprintf(buf, len, "x,y points in %g..%g", p->min, p->max);
+        break;
+    case LAB_FILE:
+        snprintf(buf, len, "a file name");
+        break;
+    }
+}
+
+/* Edits buf in place on the form line. The value is selected at first: a
+ * typed character replaces it (Backspace edits it instead), as in any form.
+ * Returns 1 accepted, 0 cancelled, -1 timeout. */
+static int edit_line(int x, int y, char *buf, size_t len, int first_key)
 {
     size_t n = strlen(buf);
+    int fresh = 1;
     for (;;) {
         setfillstyle(SOLID_FILL, WHITE);
-        bar(x - 2, y - 2, getmaxx() - 12, y + 9);
-        lab_label(x, y, BLACK, "%s_", buf);
-        int c = read_key(play_idle_ms);
+        bar(x - U(2), y - U(2), getmaxx() - U(12), y + U(9));
+        if (fresh && n > 0) { /* selected: shown inverted */
+            setfillstyle(SOLID_FILL, BLUE);
+            bar(x, y, x + (int)n * U(8) - 1, y + U(8) - 1);
+            ui_text(x, y, WHITE, "%s", buf);
+        } else
+            ui_text(x, y, BLACK, "%s_", buf);
+        int c = first_key ? first_key : read_key(play_idle_ms);
+        first_key = 0;
         if (c == KEY_TIMEOUT)
             return -1;
         if (c == KEY_ENTER)
@@ -65,11 +89,116 @@ static int edit_line(int x, int y, char *buf, size_t len)
         if (c == KEY_BACKSPACE || c == 127) {
             if (n > 0)
                 buf[--n] = '\0';
-        } else if (c >= 32 && c < 127 && n + 1 < len) {
-            buf[n++] = (char)c;
-            buf[n] = '\0';
-        }
+        } else if (c >= 32 && c < 127) {
+            if (fresh)
+                n = 0;
+            if (n + 1 < len) {
+                buf[n++] = (char)c;
+                buf[n] = '\0';
+            }
+        } else
+            continue; /* arrows and the like: the value stays selected */
+        fresh = 0;
     }
+}
+
+/* The words of a choice parameter, the current one [bracketed]. */
+static void choice_list(const struct lab_param *p, int current, char *buf, size_t len)
+{
+    size_t w = 0;
+    const char *s = p->choices;
+    for (int k = 0; *s && w + 1 < len; k++) {
+        size_t n = strcspn(s, "|");
+        w += (size_t)snprintf(buf + w, len - w, k == current ? "%s[%.*s]" : "%s%.*s", k ? " " : "",
+                              (int)n, s);
+        s += n + (s[n] == '|');
+    }
+}
+
+static int choice_count(const struct lab_param *p)
+{
+    int n = 1;
+    for (const char *s = p->choices; *s; s++)
+        n += *s == '|';
+    return n;
+}
+
+/* Left/Right on a choice: the previous or next word, round. */
+static void cycle_choice(struct lab_args *a, int i, int dir)
+{
+    const struct lab_param *p = &a->module->params[i];
+    int n = choice_count(p), k = (a->v[i].choice + dir + n) % n;
+    a->v[i].choice = k;
+}
+
+static void draw_form(const struct lab_module *m, const struct lab_args *a, int sel,
+                      const char *message)
+{
+    graphdefaults();
+    cleardevice();
+    lab_caption(m);
+    int y = form_y(0);
+    for (int i = 0; i <= m->nparams; i++, y += U(16)) {
+        if (i == sel) {
+            setfillstyle(SOLID_FILL, CYAN);
+            bar(U(12), y - U(3), getmaxx() - U(12), y + U(10));
+        }
+        int col = i == sel ? BLACK : LIGHTGRAY;
+        if (i == 0) {
+            ui_text(U(20), y, i == sel ? BLACK : YELLOW, "[ Run ]   (defaults are the manual's example)");
+            continue;
+        }
+        const struct lab_param *p = &m->params[i - 1];
+        char val[LAB_MAX_TEXT + 64], range[160];
+        lab_args_format(a, i - 1, val, sizeof val);
+        accepted(p, range, sizeof range);
+        /* the value up to the range column, the rest of a long one on the help line */
+        int range_x = getmaxx() - U(12) - ((int)strlen(range) + 1) * U(8);
+        int room = (range_x - VALUE_X) / U(8) - 1;
+        if (room < 8)
+            room = 8;
+        if ((int)strlen(val) > room)
+            snprintf(val + room - 3, sizeof val - (size_t)room + 3, "...");
+        ui_text(U(20), y, col, "%-10s %s", p->name, val);
+        ui_text(range_x, y, i == sel ? BLACK : DARKGRAY, "%s", range);
+    }
+    int right = getmaxx() - U(12);
+    int next = y + U(8);
+    if (sel > 0) {
+        const struct lab_param *p = &m->params[sel - 1];
+        char val[LAB_MAX_TEXT + 64];
+        lab_args_format(a, sel - 1, val, sizeof val);
+        next = ui_wrap(U(20), next, right, LIGHTCYAN, p->help);
+        if (p->type == LAB_CHOICE) {
+            char list[512];
+            choice_list(p, a->v[sel - 1].choice, list, sizeof list);
+            next = ui_wrap(U(20), next, right, WHITE, list);
+        } else if (p->type == LAB_POINTS || p->type == LAB_FILE)
+            next = ui_wrap(U(20), next, right, LIGHTGRAY, val[0] ? val : "(none)");
+    }
+    if (next < y + U(24))
+        next = y + U(24);
+    if (message[0])
+        ui_wrap(U(20), next, right, LIGHTRED, message);
+    ui_footer(sel > 0 && m->params[sel - 1].type == LAB_CHOICE
+                  ? "Up/Down choose   Left/Right change   Enter run   H help   Esc back"
+                  : "Up/Down choose   Enter edit/run   H help   Esc back");
+}
+
+/* Runs the module with a, shows its view. Returns -1 after an idle timeout. */
+static int run_form(const struct lab_args *a, char *message, size_t len)
+{
+    struct lab_result r;
+    if (lab_run(a, &r) < 0) {
+        snprintf(message, len, "%s", r.error);
+        lab_result_free(&r);
+        return 0;
+    }
+    play_timed_out = 0;
+    play_module(a, &r, 0);
+    lab_result_free(&r);
+    /* A timeout inside the view goes on back to the menu. */
+    return play_timed_out ? -1 : 0;
 }
 
 /* The parameter form: line 0 is "Run", then one line per parameter. */
@@ -81,30 +210,21 @@ static int form(const struct lab_module *m)
     int sel = 0;
     char message[512] = "";
     for (;;) {
-        graphdefaults();
-        cleardevice();
-        lab_caption(m);
-        int y = 30;
-        for (int i = 0; i <= m->nparams; i++, y += 16) {
-            if (i == sel) {
-                setfillstyle(SOLID_FILL, CYAN);
-                bar(12, y - 3, getmaxx() - 12, y + 10);
-            }
-            int col = i == sel ? BLACK : LIGHTGRAY;
-            if (i == 0) {
-                lab_label(20, y, i == sel ? BLACK : YELLOW, "[ Run ]   (defaults are the manual's example)");
-                continue;
-            }
-            char val[256];
-            lab_args_format(&a, i - 1, val, sizeof val);
-            lab_label(20, y, col, "%-10s %.50s", m->params[i - 1].name, val);
-        }
-        if (sel > 0)
-            lab_label(20, y + 8, LIGHTCYAN, "%.76s", m->params[sel - 1].help);
-        if (message[0])
-            lab_label(20, y + 24, LIGHTRED, "%.76s", message);
-        footer("Up/Down choose   Enter edit/run   H help   Esc back");
+        draw_form(m, &a, sel, message);
+        const struct lab_param *p = sel > 0 ? &m->params[sel - 1] : NULL;
         int c = read_key(play_idle_ms);
+        int typed = c >= 32 && c < 127 && c != 'h' && c != 'H' && c != 'q';
+        if (p && p->type != LAB_CHOICE && (c == KEY_ENTER || typed)) {
+            /* Enter edits the value; typing on the line replaces it at once. */
+            char buf[LAB_MAX_TEXT + 64];
+            lab_args_format(&a, sel - 1, buf, sizeof buf);
+            int ok = edit_line(VALUE_X, form_y(sel), buf, sizeof buf, c == KEY_ENTER ? 0 : c);
+            if (ok < 0)
+                return -1;
+            if (ok && lab_args_set(&a, p->name, buf, message, sizeof message) == 0)
+                message[0] = '\0';
+            continue;
+        }
         switch (c) {
         case KEY_TIMEOUT:
             return -1;
@@ -116,6 +236,11 @@ static int form(const struct lab_module *m)
         case KEY_DOWN:
             sel = sel < m->nparams ? sel + 1 : 0;
             break;
+        case KEY_LEFT:
+        case KEY_RIGHT:
+            if (p && p->type == LAB_CHOICE)
+                cycle_choice(&a, sel - 1, c == KEY_RIGHT ? 1 : -1);
+            break;
         case 'h':
         case 'H':
         case KEY_F1:
@@ -124,29 +249,8 @@ static int form(const struct lab_module *m)
             break;
         case KEY_ENTER:
             message[0] = '\0';
-            if (sel == 0) {
-                struct lab_result r;
-                if (lab_run(&a, &r) < 0) {
-                    snprintf(message, sizeof message, "%s", r.error);
-                    lab_result_free(&r);
-                    break;
-                }
-                play_timed_out = 0;
-                play_module(&a, &r, 0);
-                lab_result_free(&r);
-                /* A timeout inside the view goes on back to the menu. */
-                if (play_timed_out)
-                    return -1;
-                break;
-            } else {
-                char buf[1024];
-                lab_args_format(&a, sel - 1, buf, sizeof buf);
-                int ok = edit_line(20 + 11 * 8, 30 + sel * 16, buf, sizeof buf);
-                if (ok < 0)
-                    return -1;
-                if (ok && lab_args_set(&a, m->params[sel - 1].name, buf, message, sizeof message) == 0)
-                    message[0] = '\0';
-            }
+            if (run_form(&a, message, sizeof message) < 0)
+                return -1;
             break;
         default:
             break;
@@ -229,6 +333,18 @@ int cmd_kiosk(int argc, char **argv)
                     "DIR, bgilab run NAME --out FILE.png one of them",
                     play_snapshot_dir != NULL) < 0)
         return 1;
+    /* bgilab's screens are ours, not a Turbo C program's: the whole panel,
+     * not Borland's 640x480 scaled into it (BGI_SIZE still decides if set). */
+    int dw, dh;
+    if (!getenv("BGI_SIZE") && bgi_display_size(&dw, &dh) == 0 &&
+        (dw != getmaxx() + 1 || dh != getmaxy() + 1)) {
+        closegraph();
+        if (bgi_initwindow(bgi_current(), dw, dh) < 0) {
+            fprintf(stderr, "bgilab kiosk: cannot open the %dx%d screen: %s\n", dw, dh,
+                    grapherrormsg(graphresult()));
+            return 1;
+        }
+    }
     int rc = kiosk_run(idle * 1000u);
     closegraph();
     return rc;

@@ -8,6 +8,7 @@
 #include "app.h"
 #include "play.h"
 #include "views.h"
+#include "ui.h"
 
 unsigned play_idle_ms;
 const char *play_snapshot_dir;
@@ -45,20 +46,6 @@ int read_key(unsigned idle_ms)
     return c;
 }
 
-/* The footer bar: lab_frame's bottom rows, which no view draws into. */
-static void footer(const char *text)
-{
-    struct lab_frame f;
-    lab_frame_current(&f);
-    setfillstyle(SOLID_FILL, BLUE);
-    bar(0, f.bottom, getmaxx(), getmaxy());
-    setcolor(WHITE);
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, f.scale);
-    settextjustify(LEFT_TEXT, TOP_TEXT);
-    outtextxy(4 * f.scale, f.bottom + 2 * f.scale, text);
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
-}
-
 /* The stepping view (the grid, or a module's draw_step): Right/Space step
  * forward, Left back, Home/End, p plays. */
 static int step_grid(const struct lab_args *a, const struct lab_result *r)
@@ -77,7 +64,7 @@ static int step_grid(const struct lab_args *a, const struct lab_result *r)
         char buf[128];
         snprintf(buf, sizeof buf, "step %d/%d  <- -> step  Home End  P play  H help  Esc back", k,
                  n - 1);
-        footer(buf);
+        ui_footer(buf);
         int c;
         if (playing) {
             delay(200);
@@ -156,7 +143,7 @@ int play_module(const struct lab_args *a, const struct lab_result *r, int standa
             cleardevice();
             if (a->module->draw)
                 a->module->draw(a, r);
-            footer("H help  Esc back");
+            ui_footer("H help  Esc back");
             int c = read_key(play_idle_ms);
             if (c == 'h' || c == 'H' || c == KEY_F1) {
                 if (show_help(a->module) == KEY_TIMEOUT)
@@ -182,60 +169,103 @@ int play_compare(const struct lab_args *a, const struct lab_result *ra,
         return 1;
     cleardevice();
     lab_grid_draw(a->module, ra, lab_grid_steps(ra), b->module, rb);
-    footer("any key: back");
+    ui_footer("any key: back");
     read_key(play_idle_ms);
     closegraph();
     return 0;
 }
 
-/* Word-wrapped text in the 8x8 font, from y; returns the next y. */
-static int text_block(int x, int y, int color, const char *text, int cols)
+/* The help screen's text, laid out once into lines, shown a page at a time. */
+struct help_line {
+    int x, color;
+    char text[256];
+};
+
+static int help_add(struct help_line *lines, int n, int max, int x, int color, const char *text)
 {
-    char line[128];
+    int cols = (getmaxx() - U(8) - x) / U(8);
+    if (cols < 8)
+        cols = 8;
+    if (cols > 255)
+        cols = 255;
     const char *s = text;
-    while (*s && y < getmaxy() - 20) {
-        int n = 0, last_space = -1;
-        while (s[n] && s[n] != '\n' && n < cols) {
-            if (s[n] == ' ')
-                last_space = n;
+    do {
+        int k = 0, last_space = -1;
+        while (s[k] && s[k] != '\n' && k < cols) {
+            if (s[k] == ' ')
+                last_space = k;
+            k++;
+        }
+        if (s[k] && s[k] != '\n' && s[k] != ' ' && last_space > 0)
+            k = last_space;
+        if (n < max) {
+            lines[n].x = x;
+            lines[n].color = color;
+            snprintf(lines[n].text, sizeof lines[n].text, "%.*s", k, s);
             n++;
         }
-        if (s[n] && s[n] != '\n' && last_space > 0)
-            n = last_space;
-        snprintf(line, sizeof line, "%.*s", n, s);
-        lab_label(x, y, color, "%s", line);
-        y += 10;
-        s += n;
-        while (*s == ' ' || *s == '\n')
+        s += k;
+        if (*s == '\n')
             s++;
-    }
-    return y;
+        else
+            while (*s == ' ')
+                s++;
+    } while (*s);
+    return n;
 }
 
 int show_help(const struct lab_module *m)
 {
-    graphdefaults();
-    cleardevice();
-    lab_caption(m);
-    int y = 26;
-    lab_label(8, y, YELLOW, "Aim");
-    y = text_block(16, y + 12, WHITE, m->aim, 76) + 4;
-    lab_label(8, y, YELLOW, "Method");
-    y = text_block(16, y + 12, WHITE, m->method, 76) + 4;
+    enum { MAX_LINES = 400 };
+    static struct help_line lines[MAX_LINES];
+    int n = 0;
+    n = help_add(lines, n, MAX_LINES, U(8), YELLOW, "Aim");
+    n = help_add(lines, n, MAX_LINES, U(16), WHITE, m->aim);
+    n = help_add(lines, n, MAX_LINES, U(8), YELLOW, ""); /* a blank line before a heading */
+    n = help_add(lines, n, MAX_LINES, U(8), YELLOW, "Method");
+    n = help_add(lines, n, MAX_LINES, U(16), WHITE, m->method);
     const struct lab_qa *lists[2] = { m->pre, m->post };
     const char *titles[2] = { "Pre-experiment questions", "Post-experiment questions" };
     for (int l = 0; l < 2; l++) {
-        if (!lists[l])
+        if (!lists[l] || !lists[l][0].q)
             continue;
-        lab_label(8, y, YELLOW, "%s", titles[l]);
-        y += 12;
+        n = help_add(lines, n, MAX_LINES, U(8), YELLOW, "");
+        n = help_add(lines, n, MAX_LINES, U(8), YELLOW, titles[l]);
         for (int i = 0; lists[l][i].q; i++) {
-            char q[256];
+            char q[512];
             snprintf(q, sizeof q, "Q%d. %s", i + 1, lists[l][i].q);
-            y = text_block(16, y, LIGHTCYAN, q, 76);
-            y = text_block(32, y, LIGHTGRAY, lists[l][i].a, 74) + 2;
+            n = help_add(lines, n, MAX_LINES, U(16), LIGHTCYAN, q);
+            n = help_add(lines, n, MAX_LINES, U(32), LIGHTGRAY, lists[l][i].a);
         }
     }
-    footer("any key: back");
-    return read_key(play_idle_ms);
+    int top = U(26), per = (getmaxy() - ui_footer_height() - U(4) - top) / U(10), first = 0;
+    if (per < 1)
+        per = 1;
+    for (;;) {
+        graphdefaults();
+        cleardevice();
+        lab_caption(m);
+        for (int i = first; i < n && i < first + per; i++)
+            ui_text(lines[i].x, top + (i - first) * U(10), lines[i].color, "%s", lines[i].text);
+        char foot[128];
+        if (n > per)
+            snprintf(foot, sizeof foot, "lines %d-%d of %d   Up/Down PgUp/PgDn scroll   other keys: back",
+                     first + 1, first + per < n ? first + per : n, n);
+        else
+            snprintf(foot, sizeof foot, "any key: back");
+        ui_footer(foot);
+        int c = read_key(play_idle_ms);
+        if (n <= per)
+            return c;
+        if (c == KEY_DOWN && first + per < n)
+            first++;
+        else if ((c == KEY_PGDN || c == ' ') && first + per < n)
+            first = first + per < n - per ? first + per : n - per;
+        else if (c == KEY_UP && first > 0)
+            first--;
+        else if (c == KEY_PGUP)
+            first = first > per ? first - per : 0;
+        else if (c != KEY_DOWN && c != KEY_PGDN && c != ' ' && c != KEY_UP)
+            return c;
+    }
 }

@@ -2,6 +2,7 @@
  * init.c - entering and leaving graphics mode, drivers and modes.
  */
 #include <stdio.h>
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -357,4 +358,18 @@ BGI_EXPORT const char *bgi_backend_name(void)
 {
     struct bgi *g = bgi_current();
     return g->opened && g->display.ops ? g->display.ops->name : NULL;
+}
+
+BGI_EXPORT int bgi_display_size(int *w, int *h)
+{
+    struct bgi *g = bgi_current();
+    if (!g->opened || !g->display.ops)
+        return -ENODEV;
+    int dw = g->display.dev_w > 0 ? g->display.dev_w : g->w;
+    int dh = g->display.dev_h > 0 ? g->display.dev_h : g->h;
+    if (w)
+        *w = dw;
+    if (h)
+        *h = dh;
+    return 0;
 }

@@ -204,6 +204,64 @@ static int run_out_equals(const struct ppm *s, const char *const *args)
     return same;
 }
 
+
+/* Text drawn at charsize k (each 8x8 glyph pixel a k x k square) at (x, y)
+ * of s, in colour on bg: the 640x480 rendering at (0, 0), scaled. */
+static int text_scaled(const struct ppm *s, int x, int y, int k, int color, int bg, const char *text)
+{
+    cleardevice();
+    int w1 = 8 * (int)strlen(text);
+    setfillstyle(SOLID_FILL, bg);
+    bar(0, 0, w1 - 1, 7);
+    lab_label(0, 0, color, "%s", text);
+    int w = 640, h = 480;
+    static unsigned want[640 * 480];
+    if (bgi_visual_rgb(want, &w, &h) < 0 || x + w1 * k > s->w || y + 8 * k > s->h)
+        return 0;
+    for (int yy = 0; yy < 8 * k; yy++)
+        for (int xx = 0; xx < w1 * k; xx++)
+            if ((want[(yy / k) * w + xx / k] & 0xffffff) != px(s, x + xx, y + yy))
+                return 0;
+    return 1;
+}
+
+/* The kiosk on a BGI_SIZE screen (the memory backend's stand-in for a panel). */
+static int kiosk_sized(const char *keys, const char *size)
+{
+    setenv("BGI_SIZE", size, 1);
+    int rc = kiosk(keys, "300");
+    unsetenv("BGI_SIZE");
+    return rc;
+}
+
+/* The menu laid out at scale k on a w x h screen: rows, bar, footer. */
+static void check_menu_scaled(int w, int h, int k)
+{
+    struct ppm s;
+    CHECK(kiosk_sized("{down}", w == 1280 ? "1280x800" : "1920x1080") == 0);
+    if (snap(1, &s) < 0) {
+        CHECK_MSG(0, "no kiosk snapshot at %dx%d", w, h);
+        return;
+    }
+    CHECK_MSG(s.w == w && s.h == h, "kiosk screen %dx%d, want %dx%d", s.w, s.h, w, h);
+    int n = lab_module_count();
+    for (int i = 0; i < n; i++) {
+        const struct lab_module *m = lab_module_at(i);
+        char line[128];
+        snprintf(line, sizeof line, "%5s  %s", m->number, m->title);
+        int y = k * (40 + 14 * i);
+        CHECK_MSG(text_scaled(&s, 20 * k, y, k, i == 1 ? BLACK : LIGHTGRAY, i == 1 ? CYAN : BLACK, line),
+                  "%dx%d: menu row %d is not '%s' at scale %d", w, h, i, line, k);
+    }
+    CHECK(px(&s, 14 * k, k * (40 + 14) - 2 * k) == 0x00aaaa); /* the bar on row 1 */
+    CHECK(px(&s, w - 13 * k, k * (40 + 14)) == 0x00aaaa);    /* as wide as the screen */
+    CHECK_MSG(text_scaled(&s, 4 * k, h - 10 * k, k, WHITE, BLUE,
+                          "Up/Down choose   Enter open   H help   Esc quit"),
+              "%dx%d: no footer at the bottom", w, h);
+    CHECK(px(&s, w - 1, h - 1) == 0x0000aa); /* the footer bar spans the screen */
+    free(s.rgb);
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 2) {
@@ -361,6 +419,71 @@ int main(int argc, char **argv)
         CHECK(is_form(&s));
         free(s.rgb);
     }
+
+    /* 6. Full screen: bgilab's own screens use the whole panel, the 8x8 text
+     *    at scale 2 (16 pixels tall) on 1280x800 and on 1920x1080. */
+    check_menu_scaled(1280, 800, 2);
+    check_menu_scaled(1920, 1080, 2);
+    /* ... and the form there: a value typed replaces the old one. */
+    CHECK(kiosk_sized("{down}{down}\r{down}{down}{down}7\r", "1280x800") == 0);
+    if (snap(8, &s) == 0) {
+        CHECK(s.w == 1280 && s.h == 800);
+        CHECK(text_scaled(&s, 40, 2 * form_line_y(3), 2, BLACK, CYAN, "x2         7"));
+        CHECK(text_scaled(&s, 40, 2 * form_line_y(1), 2, LIGHTGRAY, BLACK, "x1         0"));
+        free(s.rgb);
+    }
+
+    /* 7. Forms at 640x480: typing on a field replaces its value (7 on x2 = 3
+     *    gives 7, not 37), ranges are shown, the view runs with it. */
+    CHECK(kiosk("{down}{down}\r{down}{down}{down}7\r{up}{up}{up}\r\e\e", "300") == 0);
+    CHECK_MSG(nsnaps() == 15, "%d snapshots", nsnaps());
+    if (snap(6, &s) == 0) {
+        CHECK(text_on(&s, 20, form_line_y(3), BLACK, CYAN, "x2         3"));
+        CHECK(text_on(&s, 451, form_line_y(3), BLACK, CYAN, "integer -10000..10000"));
+        CHECK(text_at(&s, 451, form_line_y(1), DARKGRAY, "integer -10000..10000"));
+        free(s.rgb);
+    }
+    if (snap(8, &s) == 0) {
+        CHECK(is_form(&s));
+        CHECK(text_on(&s, 20, form_line_y(3), BLACK, CYAN, "x2         7"));
+        free(s.rgb);
+    }
+    if (snap(12, &s) == 0) {
+        const char *args[] = { "bresenham-line", "--x2", "7", "--step", "7", NULL };
+        CHECK_MSG(run_out_equals(&s, args), "typed 7: the view differs from bgilab run --x2 7");
+        free(s.rgb);
+    }
+    /*    A message longer than a line is wrapped, not cut at 76 characters. */
+    CHECK(kiosk("{down}{down}\r{down}{down}{down}"
+                "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\r", "300") == 0);
+    int last_snap = nsnaps() - 2; /* the form with the message, then the menu */
+    if (snap(last_snap, &s) == 0) {
+        CHECK(is_form(&s));
+        CHECK_MSG(text_at(&s, 20, msg_y, LIGHTRED,
+                          "--x2: 'aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa' is not"),
+                  "the message's first line");
+        CHECK_MSG(text_at(&s, 20, msg_y + 10, LIGHTRED, "an integer (expected -10000..10000)"),
+                  "the message's second line");
+        free(s.rgb);
+    }
+    /*    Choices: Left/Right cycle through the words, which are listed. */
+    CHECK(kiosk("{down}{down}{down}{down}{down}{down}\r{down}{left}{left}{left}{right}", "300") == 0);
+    /* snapshot 8: rotate-pivot; Left: 9 rotate, 10 translate, 11 composite (round); Right: 12 */
+    const char *const ops[] = { "rotate-pivot", "rotate", "translate", "composite", "translate" };
+    for (int k = 8; k <= 12; k++)
+        if (snap(k, &s) == 0) {
+            char line[64];
+            snprintf(line, sizeof line, "op         %-13s", ops[k - 8]);
+            CHECK_MSG(text_on(&s, 20, form_line_y(1), BLACK, CYAN, line), "snapshot %d: not '%s'", k, line);
+            if (k == 9) {
+                CHECK(text_on(&s, 4, 470, WHITE, BLUE, "Up/Down choose   Left/Right change   Enter run"));
+                int help_y = form_line_y(t2->nparams + 1) + 8;
+                CHECK_MSG(text_at(&s, 20, help_y + 20, WHITE,
+                                  "translate [rotate] rotate-pivot scale scale-fixed reflect-x reflect-y"),
+                          "the choices are not listed with the current one in brackets");
+            }
+            free(s.rgb);
+        }
 
     closegraph();
     char cmd[128];

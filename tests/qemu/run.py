@@ -514,7 +514,9 @@ def main():
             expected[key] = p
         return expected[key]
 
-    def expect_kiosk(k):
+    def expect_kiosk(k, size):
+        """The kiosk fills the panel (its own layout, not 640x480 scaled): the
+        memory backend renders it at the screendump's size."""
         d = os.path.join(out, "expect-kiosk")
         if "kiosk" not in expected:
             shutil.rmtree(d, ignore_errors=True)
@@ -522,7 +524,8 @@ def main():
             keys = "".join(KIOSK_INPUT[key] for _, key in KIOSK)
             subprocess.run([args.bgilab, "kiosk", "--idle", "300", "--snapshot-dir", d], check=False,
                            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                           env=dict(os.environ, BGI_BACKEND="memory", BGI_INPUT=keys))
+                           env=dict(os.environ, BGI_BACKEND="memory", BGI_INPUT=keys,
+                                    BGI_SIZE="%dx%d" % size))
             expected["kiosk"] = d
         return os.path.join(d, f"{k:04d}.ppm")
 
@@ -536,7 +539,8 @@ def main():
         while time.monotonic() < end:
             if vm.screendump(path):
                 try:
-                    ok, msg = compare(expect_kiosk(k), path, lab_fmt)
+                    dw, dh, _ = read_ppm(path)
+                    ok, msg = compare(expect_kiosk(k, (dw, dh)), path, lab_fmt)
                 except (OSError, ValueError) as e:
                     ok, msg = False, f"no memory rendering: {e}"
                     break

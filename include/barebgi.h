@@ -147,7 +147,7 @@ void bgi_putimage(struct bgi *g, int left, int top, const void *bitmap, int op);
  * One loader for the library (readimagefile) and bgilab (image-ops). The
  * kind is told by the first bytes: PNG (any colour type and depth; 16-bit
  * files without gAMA/sRGB taken as sRGB, alpha composed over black), PPM
- * P3/P6 and PGM P2/P5 (maxval 1..65535), BMP 8-bit (palette), 24- and
+ * P3/P6 and PGM P2/P5 (maxval 1..65535), BMP 1-, 4- and 8-bit (palette), 24- and
  * 32-bit uncompressed, bottom-up or top-down. Functions return 0 or a
  * negative errno with one line in err (when not NULL) saying why: -ENOENT
  * and such from open, -EISDIR, -EINVAL for a FIFO, device or socket (said

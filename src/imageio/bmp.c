@@ -6,11 +6,13 @@
  *     u32 size, s32 width, s32 height (negative: rows top first), u16
  *     planes (1), u16 bits per pixel, u32 compression (0 = BI_RGB),
  *     u32 image size, 2 x s32 resolution, u32 colours used, u32 important;
- *   for 8 bits a palette of B G R x quads after the info header;
- *   rows of B G R (24), B G R x (32) or indices (8), each padded to 4
- *   bytes, bottom row first unless the height is negative.
- * Read: 8, 24 and 32 bits, BI_RGB (and BI_BITFIELDS with the standard
- * masks for 32); everything is checked against the file's length first.
+ *   for 1, 4 and 8 bits a palette of B G R x quads after the info header;
+ *   rows of B G R (24), B G R x (32) or indices (1, 4, 8 bits, the first
+ *   pixel in the high bits), each padded to 4 bytes, bottom row first
+ *   unless the height is negative.
+ * Read: 1, 4, 8, 24 and 32 bits, BI_RGB (and BI_BITFIELDS with the
+ * standard masks for 32); everything is checked against the file's length
+ * first.
  * Written: 24-bit bottom-up BI_RGB, as WinBGIm's writeimagefile does.
  */
 #include <errno.h>
@@ -39,8 +41,8 @@ int bgi_bmp_decode(const unsigned char *b, size_t len, struct bgi_rgb_image *im,
     int32_t w = (int32_t)u32(b + 18), h = (int32_t)u32(b + 22);
     unsigned planes = u16(b + 26), bpp = u16(b + 28);
     uint32_t comp = u32(b + 30), used = u32(b + 46);
-    if (planes != 1 || (bpp != 8 && bpp != 24 && bpp != 32))
-        return bgi_image_say(err, errlen, -EINVAL, "BMP with %u bits per pixel: 8, 24 and 32 are read", bpp);
+    if (planes != 1 || (bpp != 1 && bpp != 4 && bpp != 8 && bpp != 24 && bpp != 32))
+        return bgi_image_say(err, errlen, -EINVAL, "BMP with %u bits per pixel: 1, 4, 8, 24 and 32 are read", bpp);
     bool fields = comp == 3 && bpp == 32;
     if (comp != 0 && !fields)
         return bgi_image_say(err, errlen, -EINVAL, "compressed BMP (method %u): only uncompressed is read", comp);
@@ -59,10 +61,10 @@ int bgi_bmp_decode(const unsigned char *b, size_t len, struct bgi_rgb_image *im,
     size_t stride = (((size_t)w * bpp + 31) / 32) * 4;
     const unsigned char *pal = NULL;
     size_t ncolors = 0;
-    if (bpp == 8) {
-        ncolors = used ? used : 256;
+    if (bpp <= 8) {
+        ncolors = used ? used : (size_t)1 << bpp;
         size_t pstart = 14 + (size_t)hsize;
-        if (ncolors > 256 || pstart + 4 * ncolors > len || pstart + 4 * ncolors > off)
+        if (ncolors > ((size_t)1 << bpp) || pstart + 4 * ncolors > len || pstart + 4 * ncolors > off)
             return bgi_image_say(err, errlen, -EINVAL, "BMP palette of %zu colours does not fit", ncolors);
         pal = b + pstart;
     }
@@ -76,13 +78,14 @@ int bgi_bmp_decode(const unsigned char *b, size_t len, struct bgi_rgb_image *im,
         unsigned char *o = im->rgb + (size_t)y * (size_t)w * 3;
         for (int32_t x = 0; x < w; x++, o += 3) {
             const unsigned char *p;
-            if (bpp == 8) {
-                if (row[x] >= ncolors) {
+            if (bpp <= 8) {
+                unsigned bit = (unsigned)x * bpp, idx = (row[bit / 8] >> (8 - bpp - bit % 8)) & ((1u << bpp) - 1);
+                if (idx >= ncolors) {
                     bgi_image_free(im);
                     return bgi_image_say(err, errlen, -EINVAL, "BMP pixel index %u outside the %zu-colour palette",
-                                         row[x], ncolors);
+                                         idx, ncolors);
                 }
-                p = pal + 4 * row[x];
+                p = pal + 4 * idx;
             } else {
                 p = row + (size_t)x * (bpp / 8);
             }

@@ -20,7 +20,7 @@
 int bgi_png_decode(const unsigned char *buf, size_t len, struct bgi_rgb_image *im, char *err, size_t errlen);
 /* Netpbm PPM (P3, P6) and PGM (P2, P5), by the netpbm grammar. */
 int bgi_pnm_decode(const unsigned char *buf, size_t len, struct bgi_rgb_image *im, char *err, size_t errlen);
-/* Windows BMP: 8-bit (palette), 24-bit and 32-bit uncompressed, bottom-up or top-down. */
+/* Windows BMP: 1-, 4- and 8-bit (palette), 24- and 32-bit uncompressed, bottom-up or top-down. */
 int bgi_bmp_decode(const unsigned char *buf, size_t len, struct bgi_rgb_image *im, char *err, size_t errlen);
 
 int bgi_png_write(const char *path, const struct bgi_rgb_image *im, char *err, size_t errlen);

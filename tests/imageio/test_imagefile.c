@@ -4,7 +4,7 @@
  *  - PPM/PGM by the netpbm grammar (whitespace after every token, the one
  *    character that ends maxval, comments standing for their line end);
  *  - 16-bit PNG without gAMA reads like the same data as 16-bit PPM;
- *  - BMP read (8-bit palette bottom-up, 24-bit, 32-bit top-down) and
+ *  - BMP read (1-, 4- and 8-bit palettes bottom-up, 24-bit, 32-bit top-down) and
  *    written (24-bit bottom-up, padded rows) exactly;
  *  - truncated files at every length, FIFOs, directories and devices get
  *    an error (never a hang, never a read past the end);
@@ -181,19 +181,25 @@ static void put32(unsigned char *p, uint32_t v)
         p[i] = (unsigned char)(v >> (8 * i));
 }
 
+/* The file and info headers of a w x h BMP of bpp bits with the pixels at off. */
+static void bmp_header(unsigned char *b, uint32_t off, int32_t w, int32_t h, int bpp)
+{
+    b[0] = 'B';
+    b[1] = 'M';
+    put32(b + 10, off);
+    put32(b + 14, 40);
+    put32(b + 18, (uint32_t)w);
+    put32(b + 22, (uint32_t)h);
+    b[26] = 1;
+    b[28] = (unsigned char)bpp;
+}
+
 /* An 8-bit BMP 3x2 with a 4-colour palette, bottom row first, rows padded to 4. */
 static size_t bmp8(unsigned char *b)
 {
     memset(b, 0, 200);
-    b[0] = 'B';
-    b[1] = 'M';
     size_t off = 14 + 40 + 16;
-    put32(b + 10, (uint32_t)off);
-    put32(b + 14, 40);
-    put32(b + 18, 3);
-    put32(b + 22, 2);
-    b[26] = 1;
-    b[28] = 8;
+    bmp_header(b, (uint32_t)off, 3, 2, 8);
     put32(b + 46, 4);
     const unsigned char pal[16] = { 0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0 }; /* B G R x */
     memcpy(b + 54, pal, 16);
@@ -229,6 +235,7 @@ static void test_bmp(void)
         CHECK(load_str((const char *)c, n, &im, err, sizeof err) < 0 && im.rgb == NULL, #what); \
     } while (0)
     BMP_BAD(c[28] = 16);                 /* 16 bits per pixel */
+    BMP_BAD(c[28] = 2);                  /* 2 bits per pixel */
     BMP_BAD(c[30] = 1);                  /* RLE8 */
     BMP_BAD(put32(c + 18, 0xfffffffdu)); /* width -3 */
     BMP_BAD(put32(c + 18, 5000));        /* too wide */
@@ -236,14 +243,37 @@ static void test_bmp(void)
     BMP_BAD(c[14 + 40 + 16] = 7);        /* index outside the palette */
     BMP_BAD(put32(c + 10, 190));         /* pixels beyond the end */
     BMP_BAD(put32(c + 14, 64));          /* OS/2 2.x header */
+    /* 4 bits: two pixels a byte, the first in the high half; 1 bit: 9 pixels
+     * across two bytes, the first in the top bit */
+    unsigned char q[14 + 40 + 64 + 8] = { 0 };
+    bmp_header(q, 14 + 40 + 64, 3, 2, 4);
+    for (int i = 0; i < 16; i++) { /* palette entry i: R = 16 i, G = 255 - i, B = i */
+        q[54 + 4 * i] = (unsigned char)i;
+        q[54 + 4 * i + 1] = (unsigned char)(255 - i);
+        q[54 + 4 * i + 2] = (unsigned char)(16 * i);
+    }
+    const unsigned char rows4[8] = { 0x12, 0x30, 0, 0, 0xfe, 0xd0, 0, 0 }; /* bottom: 1 2 3, top: 15 14 13 */
+    memcpy(q + 118, rows4, 8);
+    CHECK(load_str((const char *)q, sizeof q, &im, err, sizeof err) == 0 && px(&im, 0, 0, 240, 240, 15) &&
+              px(&im, 2, 0, 208, 242, 13) && px(&im, 0, 1, 16, 254, 1) && px(&im, 2, 1, 48, 252, 3),
+          "4-bit BMP: %s", err);
+    bgi_image_free(&im);
+    unsigned char o[14 + 40 + 8 + 4] = { 0 };
+    bmp_header(o, 14 + 40 + 8, 9, 1, 1);
+    const unsigned char pal1[8] = { 0, 0, 0, 0, 255, 255, 255, 0 };
+    memcpy(o + 54, pal1, 8);
+    o[62] = 0xa5; /* 1 0 1 0 0 1 0 1 */
+    o[63] = 0x80; /* 1 */
+    CHECK(load_str((const char *)o, sizeof o, &im, err, sizeof err) == 0 && px(&im, 0, 0, 255, 255, 255) &&
+              px(&im, 1, 0, 0, 0, 0) && px(&im, 7, 0, 255, 255, 255) && px(&im, 8, 0, 255, 255, 255) &&
+              px(&im, 6, 0, 0, 0, 0),
+          "1-bit BMP: %s", err);
+    bgi_image_free(&im);
+    put32(o + 46, 1); /* a 1-colour palette: index 1 is outside it */
+    CHECK(load_str((const char *)o, sizeof o, &im, err, sizeof err) == -EINVAL, "index outside a short palette");
     /* 32-bit top-down */
-    unsigned char t[14 + 40 + 8] = { 'B', 'M' };
-    put32(t + 10, 54);
-    put32(t + 14, 40);
-    put32(t + 18, 1);
-    put32(t + 22, (uint32_t)-2);
-    t[26] = 1;
-    t[28] = 32;
+    unsigned char t[14 + 40 + 8] = { 0 };
+    bmp_header(t, 54, 1, -2, 32);
     const unsigned char px32[8] = { 1, 2, 3, 0, 4, 5, 6, 0 };
     memcpy(t + 54, px32, 8);
     CHECK(load_str((const char *)t, sizeof t, &im, err, sizeof err) == 0 && px(&im, 0, 0, 3, 2, 1) &&

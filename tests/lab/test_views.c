@@ -360,6 +360,62 @@ static void scenes_use_the_canvas(void)
     unsetenv("BGI_SIZE");
 }
 
+/* transform2d --op scale --sx 3 --sy 3: the scaled object stays on the
+ * canvas, clear of the band and the caption, and the view says it zoomed out. */
+static void scaled_object_fits(void)
+{
+    char size[32], err[128];
+    open_canvas(0, size, sizeof size);
+    const struct lab_module *m = lab_find("transform2d");
+    struct lab_args a;
+    struct lab_result r;
+    CHECK(lab_args_defaults(m, &a) == 0 && lab_args_set(&a, "op", "scale", err, sizeof err) == 0 &&
+          lab_args_set(&a, "sx", "3", err, sizeof err) == 0 && lab_args_set(&a, "sy", "3", err, sizeof err) == 0);
+    CHECK(lab_run(&a, &r) == 0);
+    cleardevice();
+    m->draw(&a, &r);
+    struct lab_frame f;
+    lab_frame_current(&f);
+    int band = f.bottom;
+    for (int y = f.bottom - 1; y > f.top; y--) /* the band starts at the first all-black row above it */
+        for (int x = 0; x < f.w; x++)
+            if (getpixel(x, y) == YELLOW)
+                band = y;
+    int x0 = f.w, x1 = -1, y0 = f.h, y1 = -1, grey_top = 0;
+    for (int y = 0; y < f.h; y++)
+        for (int x = 0; x < f.w; x++) {
+            if (y < f.top + 2 * f.lh && getpixel(x, y) == LIGHTGRAY)
+                grey_top++;
+            if (getpixel(x, y) == YELLOW && y < band - 2 * f.lh) {
+                if (x < x0) x0 = x;
+                if (x > x1) x1 = x;
+                if (y < y0) y0 = y;
+                if (y > y1) y1 = y;
+            }
+        }
+    CHECK_MSG(x0 > 0 && x1 < f.w - 1 && y0 > f.top, "scaled object at %d,%d..%d,%d", x0, y0, x1, y1);
+    CHECK_MSG(grey_top > 20, "no 'zoomed out' under the caption");
+    lab_result_free(&r);
+    closegraph();
+    unsetenv("BGI_SIZE");
+}
+
+/* Seed fill: no grey cells beside the picture, the island not in the step marker's red. */
+static void seed_fill_colours(void)
+{
+    struct lab_result r;
+    CHECK(run_module(&r, "seed-fill", NULL) == 0);
+    int island = 0;
+    for (int i = 0; i < r.pixels.n; i++) {
+        CHECK_MSG(r.pixels.p[i].color != DARKGRAY && r.pixels.p[i].color != LIGHTRED, "pixel (%d,%d) colour %d",
+                  r.pixels.p[i].x, r.pixels.p[i].y, r.pixels.p[i].color);
+        island += r.pixels.p[i].color == LIGHTMAGENTA;
+    }
+    CHECK(island == 4);
+    CHECK(r.extent_set && r.extent_x1 == 21 && r.extent_y1 == 15);
+    lab_result_free(&r);
+}
+
 /* The fish's dorsal fin (light blue) touches its body (light cyan). */
 static void fish_fin(void)
 {
@@ -395,5 +451,7 @@ int main(void)
     every_experiment_steps();
     fish_fin();
     scenes_use_the_canvas();
+    scaled_object_fits();
+    seed_fill_colours();
     return check_done("test_views");
 }

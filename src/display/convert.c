@@ -230,10 +230,257 @@ void bgi_convert_borders(const bgi_converter *cv)
 static inline uint32_t pack_id(uint32_t c) { return c; }
 static inline uint32_t pack_bgr565(uint32_t c) { return pack_565(swap_rb(c)); }
 
-DEFINE_ROW(row_xrgb, uint32_t, uint32_t, CELL32, pack_id)
-DEFINE_ROW(row_xbgr, uint32_t, uint32_t, CELL32, swap_rb)
-DEFINE_ROW(row_rgb565, uint16_t, uint32_t, CELL32, pack_565)
-DEFINE_ROW(row_bgr565, uint16_t, uint32_t, CELL32, pack_bgr565)
+/*
+ * 32-bit cells to 32- and 16-bit pixels, sixteen cells at a time. A group
+ * whose cells all carry BAREBGI_RGB_FLAG (a WinBGIm program's true colours)
+ * is packed with no table; a group of indices below 16 (the rest of a
+ * 16-colour page that holds one COLOR()) is looked up in registers: the
+ * first 16 device colours as byte planes (cv->planes), one byte shuffle per
+ * plane (pshufb on x86, tbl on ARM); any other group cell by cell. The
+ * per-cell test of the flag was a branch or a blend per pixel and kept the
+ * loop scalar. Deciding per group costs a mispredicted branch only where
+ * the kinds of cell change, at the edges of true-colour areas. All of it is
+ * plain (GNU) C that the compiler vectorises; each scale up to 3 is its own
+ * instance (s a constant), larger ones share one.
+ */
+enum { G = 16 }; /* cells per group */
+typedef uint8_t bgi_v16 __attribute__((vector_size(16)));
+
+#if defined(__clang__)
+/* clang has no variable-index __builtin_shuffle: a plain lookup. */
+static inline bgi_v16 plane_lookup(bgi_v16 plane, bgi_v16 ix)
+{
+    bgi_v16 r;
+    for (int k = 0; k < G; k++)
+        r[k] = plane[ix[k] & 15];
+    return r;
+}
+#else
+static inline bgi_v16 plane_lookup(bgi_v16 plane, bgi_v16 ix) { return __builtin_shuffle(plane, ix); }
+#endif
+
+/* The device values of sixteen indices ix (< 16) into v: byte j of each
+ * from plane j, interleaved as punpckl/h (zip on ARM) do. 32-bit formats
+ * have 24-bit device values (the X byte is 0). */
+typedef uint16_t bgi_v8h __attribute__((vector_size(16)));
+static inline __attribute__((always_inline)) void
+planes_gather(void *v, size_t bpp, const bgi_v16 *restrict planes, bgi_v16 ix)
+{
+    const bgi_v16 lo = { 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23 };
+    const bgi_v16 hi = { 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31 };
+    bgi_v16 b0 = plane_lookup(planes[0], ix), b1 = plane_lookup(planes[1], ix);
+    bgi_v16 p[2] = { __builtin_shuffle(b0, b1, lo), __builtin_shuffle(b0, b1, hi) };
+    if (bpp == 2) {
+        memcpy(v, p, 32);
+        return;
+    }
+    bgi_v16 b2 = plane_lookup(planes[2], ix), z = { 0 };
+    bgi_v16 q[2] = { __builtin_shuffle(b2, z, lo), __builtin_shuffle(b2, z, hi) };
+    const bgi_v8h wlo = { 0, 8, 1, 9, 2, 10, 3, 11 }, whi = { 4, 12, 5, 13, 6, 14, 7, 15 };
+    bgi_v8h w[4];
+    for (int h = 0; h < 2; h++) {
+        bgi_v8h a = (bgi_v8h)p[h], b = (bgi_v8h)q[h];
+        w[2 * h] = __builtin_shuffle(a, b, wlo);
+        w[2 * h + 1] = __builtin_shuffle(a, b, whi);
+    }
+    memcpy(v, w, 64);
+}
+
+/* x86-64: an AVX2 and an SSSE3 build beside the baseline (SSE2 has no byte
+ * shuffle), chosen once at load time; -DBGI_PORTABLE builds the baseline
+ * alone, which is what ARM and the portable test run. */
+#if defined(__x86_64__) && !defined(BGI_PORTABLE) && defined(__GNUC__) && !defined(__clang__)
+#define ROW32_CLONES __attribute__((target_clones("avx2", "ssse3", "default")))
+#else
+#define ROW32_CLONES
+#endif
+
+/* Each of the G pixels of v (bpp 4 or 2) s = 2 or 3 times into out, by
+ * whole-vector shuffles with constant masks (pshufd/pshufb on x86, zip and
+ * tbl on ARM): the store loop did one pixel at a time. */
+typedef uint32_t bgi_v4u __attribute__((vector_size(16)));
+static inline __attribute__((always_inline)) void repeat_pixels(void *restrict out,
+                                                                const void *restrict v,
+                                                                size_t bpp, int s)
+{
+    const uint8_t *in = v;
+    uint8_t *o = out;
+    if (bpp == 4) {
+        const bgi_v4u m2[2] = { { 0, 0, 1, 1 }, { 2, 2, 3, 3 } };
+        const bgi_v4u m3[3] = { { 0, 0, 0, 1 }, { 1, 1, 2, 2 }, { 2, 3, 3, 3 } };
+        for (int k = 0; k < G / 4; k++, in += 16) {
+            bgi_v4u x, d[3];
+            memcpy(&x, in, 16);
+            for (int j = 0; j < s; j++)
+                d[j] = __builtin_shuffle(x, s == 2 ? m2[j] : m3[j]);
+            memcpy(o, d, 16 * (size_t)s);
+            o += 16 * s;
+        }
+    } else {
+        const bgi_v8h m2[2] = { { 0, 0, 1, 1, 2, 2, 3, 3 }, { 4, 4, 5, 5, 6, 6, 7, 7 } };
+        const bgi_v8h m3[3] = { { 0, 0, 0, 1, 1, 1, 2, 2 }, { 2, 3, 3, 3, 4, 4, 4, 5 },
+                                { 5, 5, 6, 6, 6, 7, 7, 7 } };
+        for (int k = 0; k < G / 8; k++, in += 16) {
+            bgi_v8h x, d[3];
+            memcpy(&x, in, 16);
+            for (int j = 0; j < s; j++)
+                d[j] = __builtin_shuffle(x, s == 2 ? m2[j] : m3[j]);
+            memcpy(o, d, 16 * (size_t)s);
+            o += 16 * s;
+        }
+    }
+}
+
+/* What every cell of a row has in common: the OR and the AND of all of
+ * them, eight lanes at a time (as vectors: arrays were not kept in
+ * registers), folded once at the end. */
+typedef uint32_t bgi_v8u __attribute__((vector_size(32)));
+static inline __attribute__((always_inline)) void row_any_all(const uint32_t *restrict in, int n,
+                                                              uint32_t *any, uint32_t *all)
+{
+    bgi_v8u o = { 0 }, a = ~o;
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        bgi_v8u x;
+        memcpy(&x, in + i, sizeof x);
+        o |= x;
+        a &= x;
+    }
+    uint32_t ro = 0, ra = ~0u;
+    for (int k = 0; k < 8; k++) {
+        ro |= o[k];
+        ra &= a[k];
+    }
+    for (; i < n; i++) {
+        ro |= in[i];
+        ra &= in[i];
+    }
+    *any = ro;
+    *all = ra;
+}
+
+enum { KIND_RGB, KIND_SMALL, KIND_MIXED };
+static inline int cells_kind(uint32_t any, uint32_t all)
+{
+    if (all & BAREBGI_RGB_FLAG)
+        return KIND_RGB;
+    return any & ~15u ? KIND_MIXED : KIND_SMALL;
+}
+
+/* Sixteen true-colour cells packed as PACK does, in 32-bit lanes and
+ * narrowed once at the end: written per cell, GCC narrowed each of the
+ * three fields of RGB565 to 16 bits on its own (three packs instead of one). */
+typedef uint32_t bgi_v16u __attribute__((vector_size(64)));
+typedef uint16_t bgi_v16h __attribute__((vector_size(32)));
+/* macros, not functions: a 64-byte vector has no baseline ABI to pass in */
+#define vpack_id(x) ((x) & 0xffffff)
+#define vswap_rb(x) ((((x) & 0xff) << 16) | ((x) & 0xff00) | (((x) >> 16) & 0xff))
+#define vpack_565(x) ((((x) >> 8) & 0xf800) | (((x) >> 5) & 0x07e0) | (((x) >> 3) & 0x001f))
+#define vpack_bgr565(x) vpack_565(vswap_rb(x))
+#define pack_group(v, c, PACK)                                                               \
+    do {                                                                                     \
+        bgi_v16u x_;                                                                         \
+        memcpy(&x_, (c), sizeof x_);                                                         \
+        x_ = v##PACK(x_);                                                                    \
+        if (sizeof *(v) == 4) {                                                              \
+            memcpy((v), &x_, sizeof x_);                                                     \
+        } else {                                                                             \
+            bgi_v16h h_ = __builtin_convertvector(x_, bgi_v16h);                             \
+            memcpy((v), &h_, sizeof h_);                                                     \
+        }                                                                                    \
+    } while (0)
+
+/* Sixteen cells of a known kind into v. */
+#define DEFINE_GROUP32(NAME, T, PACK)                                                        \
+    static inline __attribute__((always_inline)) void NAME##_group(                        \
+        T *restrict v, const uint32_t *restrict c, int kind, const uint32_t *restrict dlut,  \
+        const bgi_v16 *restrict planes)                                                      \
+    {                                                                                        \
+        if (kind == KIND_RGB) {                                                              \
+            pack_group(v, c, PACK);                                                          \
+        } else if (kind == KIND_SMALL) {                                                     \
+            bgi_v16 ix;                                                                      \
+            for (int k = 0; k < G; k++)                                                      \
+                ix[k] = (uint8_t)c[k];                                                       \
+            planes_gather(v, sizeof(T), planes, ix);                                         \
+        } else {                                                                             \
+            for (int k = 0; k < G; k++)                                                      \
+                v[k] = (T)CELL32(c[k], PACK);                                                \
+        }                                                                                    \
+    }
+
+/*
+ * A row: one pass finds what all its cells have in common (a row of a
+ * true-colour picture, or of indices below 16 beside a COLOR() elsewhere on
+ * the page), and the row goes group by group with that kind fixed, so the
+ * loop has no branch; a row of mixed kinds decides per group of 16.
+ */
+#define DEFINE_ROW32(NAME, T, PACK)                                                          \
+    DEFINE_GROUP32(NAME, T, PACK)                                                            \
+    static inline __attribute__((always_inline)) void NAME##_run(                          \
+        T *restrict out, const uint32_t *restrict in, int n, const int s, const int kind,    \
+        const uint32_t *restrict dlut, const bgi_v16 *restrict planes)                       \
+    {                                                                                        \
+        int i = 0;                                                                           \
+        for (; i + G <= n; i += G, out += G * s) {                                           \
+            const uint32_t *c = in + i;                                                      \
+            int gk = kind;                                                                   \
+            if (kind == KIND_MIXED) {                                                        \
+                uint32_t any = 0, all = ~0u;                                                 \
+                for (int k = 0; k < G; k++) {                                                \
+                    any |= c[k];                                                             \
+                    all &= c[k];                                                             \
+                }                                                                            \
+                gk = cells_kind(any, all);                                                   \
+            }                                                                                \
+            if (s == 1) {                                                                    \
+                NAME##_group(out, c, gk, dlut, planes);                                      \
+            } else {                                                                         \
+                T v[G];                                                                      \
+                NAME##_group(v, c, gk, dlut, planes);                                        \
+                if (s == 2 || s == 3)                                                        \
+                    repeat_pixels(out, v, sizeof(T), s);                                     \
+                else                                                                         \
+                    for (int k = 0; k < G; k++)                                              \
+                        for (int j = 0; j < s; j++)                                          \
+                            out[k * s + j] = v[k];                                           \
+            }                                                                                \
+        }                                                                                    \
+        for (; i < n; i++, out += s) {                                                       \
+            T v = (T)CELL32(in[i], PACK);                                                    \
+            for (int j = 0; j < s; j++)                                                      \
+                out[j] = v;                                                                  \
+        }                                                                                    \
+    }                                                                                        \
+    static inline __attribute__((always_inline)) void NAME##_s(                            \
+        T *restrict out, const uint32_t *restrict in, int n, const int s,                    \
+        const uint32_t *restrict dlut, const bgi_v16 *restrict planes)                       \
+    {                                                                                        \
+        uint32_t any, all;                                                                   \
+        row_any_all(in, n, &any, &all);                                                      \
+        switch (cells_kind(any, all)) {                                                      \
+        case KIND_RGB: NAME##_run(out, in, n, s, KIND_RGB, dlut, planes); break;             \
+        case KIND_SMALL: NAME##_run(out, in, n, s, KIND_SMALL, dlut, planes); break;         \
+        default: NAME##_run(out, in, n, s, KIND_MIXED, dlut, planes); break;                 \
+        }                                                                                    \
+    }                                                                                        \
+    ROW32_CLONES static void NAME(uint8_t *restrict out, const uint32_t *restrict in, int n, \
+                                  int s, const uint32_t *restrict dlut,                      \
+                                  const bgi_v16 *restrict planes)                            \
+    {                                                                                        \
+        T *o = (T *)(void *)out;                                                             \
+        switch (s) {                                                                         \
+        case 1: NAME##_s(o, in, n, 1, dlut, planes); break;                                  \
+        case 2: NAME##_s(o, in, n, 2, dlut, planes); break;                                  \
+        case 3: NAME##_s(o, in, n, 3, dlut, planes); break;                                  \
+        default: NAME##_s(o, in, n, s, dlut, planes); break;                                 \
+        }                                                                                    \
+    }
+
+DEFINE_ROW32(row_xrgb, uint32_t, pack_id)
+DEFINE_ROW32(row_xbgr, uint32_t, swap_rb)
+DEFINE_ROW32(row_rgb565, uint16_t, pack_565)
+DEFINE_ROW32(row_bgr565, uint16_t, pack_bgr565)
 /* byte cells above PAIR_MAX_SCALE (up to it, row8_pairs below): the device
  * format is all in dlut already */
 DEFINE_ROW(row8_32, uint32_t, uint8_t, CELL8, pack_id)
@@ -346,6 +593,9 @@ static void refresh_dlut(bgi_converter *cv, const uint32_t *lut)
 {
     for (int i = 0; i < 256; i++)
         cv->dlut[i] = bgi_pixfmt_pack(cv->dst.fmt, lut[i]);
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 16; i++)
+            cv->planes[j][i] = (uint8_t)(cv->dlut[i] >> (8 * j));
 }
 
 /* Converts r (any rectangle) with cv->dlut as it is. */
@@ -370,6 +620,8 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
         if (n >= 8) /* shorter runs never reach the table */
             refresh_pairs(cv);
     }
+    const bgi_v16 *planes = (const bgi_v16 *)(const void *)cv->planes;
+    const bool direct = s == 1 && bpp != 3;
     for (int y = r.y0; y <= r.y1; y++) {
         if (fast) {
             fast(cv->row, bgi_canvas_row8(page, y) + r.x0, n, cv->dlut, cv->pairs);
@@ -383,14 +635,23 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
             }
         } else {
             const bgi_cell *in = bgi_canvas_row32(page, y) + r.x0;
+            /* At scale 1 a 32- or 16-bit row is written where it goes, in
+             * the same whole-vector stores, in order, that memcpy would
+             * make (write-only still); the row buffer would cost a second
+             * pass over the same bytes. */
+            uint8_t *out = direct ? dst : cv->row;
             switch (f) {
-            case BGI_PIX_XRGB8888: row_xrgb((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;
-            case BGI_PIX_XBGR8888: row_xbgr((uint32_t *)(void *)cv->row, in, n, s, cv->dlut); break;
+            case BGI_PIX_XRGB8888: row_xrgb(out, in, n, s, cv->dlut, planes); break;
+            case BGI_PIX_XBGR8888: row_xbgr(out, in, n, s, cv->dlut, planes); break;
             case BGI_PIX_RGB888: row_rgb888(cv->row, in, n, s, cv->dlut); break;
             case BGI_PIX_BGR888: row_bgr888(cv->row, in, n, s, cv->dlut); break;
-            case BGI_PIX_RGB565: row_rgb565((uint16_t *)(void *)cv->row, in, n, s, cv->dlut); break;
-            case BGI_PIX_BGR565: row_bgr565((uint16_t *)(void *)cv->row, in, n, s, cv->dlut); break;
+            case BGI_PIX_RGB565: row_rgb565(out, in, n, s, cv->dlut, planes); break;
+            case BGI_PIX_BGR565: row_bgr565(out, in, n, s, cv->dlut, planes); break;
             default: return;
+            }
+            if (direct) {
+                dst += cv->dst.pitch;
+                continue;
             }
         }
         for (int k = 0; k < s; k++) {

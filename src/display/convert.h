@@ -60,6 +60,9 @@ typedef struct bgi_converter {
     uint8_t *pairs;
     uint32_t pairs_from[16];
     bool pairs_ok;
+    /* Pages of 32-bit cells: byte j of dlut[i] for i < 16, as 16-byte
+     * vectors, to look up sixteen indices with one shuffle per byte. */
+    _Alignas(16) uint8_t planes[4][16];
 } bgi_converter;
 
 /* The largest integer scale showing lw x lh on dw x dh (at least 1). */

@@ -6,7 +6,8 @@
  * full-screen bars, a plain one-store-per-pixel loop over exactly the same
  * pixels for lines and circles, memcpy of the destination for presents.
  *
- * Usage: bench [scale]   (scale < 1 runs shorter, e.g. 0.01 as a smoke test)
+ * Usage: bench [scale] [present]   (scale < 1 runs shorter, e.g. 0.01 as a smoke
+ *        test; `present` measures only the presents)
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -27,10 +28,14 @@ static int rnd(int n)
     return (int)((lcg_state >> 8) % (uint32_t)n);
 }
 
+/* The CPU time this thread has run, not the wall clock: on a shared
+ * machine a run that was descheduled for a while would otherwise count the
+ * other programs' time as ours. (What other programs do to the caches is
+ * still in the figures: hence the ratios to limits measured in turn.) */
 static double now(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
@@ -233,14 +238,18 @@ static void circle_offsets(long n)
     offs_ops = n;
 }
 
-static void present_bench(bgi_pixfmt fmt, const char *name)
+/* Presents of the page at scale sc onto a 640*sc x 480*sc surface: the
+ * whole page, or (rows 32) a band of 32 damaged rows in the middle, as an
+ * animation loop presents. The limit is memcpy of the destination bytes
+ * the present writes, timed in turn with it. */
+static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
 {
     uint32_t lut[256];
     for (int i = 0; i < 256; i++)
         lut[i] = (uint32_t)i * 0x010203u;
     bgi_surface s = { 0 };
-    s.w = 1280;
-    s.h = 960;
+    s.w = 640 * sc;
+    s.h = 480 * sc;
     s.fmt = fmt;
     s.pitch = (size_t)s.w * (size_t)bgi_pixfmt_bytes(fmt);
     size_t bytes = s.pitch * (size_t)s.h;
@@ -249,29 +258,53 @@ static void present_bench(bgi_pixfmt fmt, const char *name)
     memset(s.base, 1, bytes);
     memset(other, 2, bytes);
     bgi_converter cv;
-    bgi_converter_init(&cv, &s, 640, 480, 2);
-    bgi_rect all = { 0, 0, 639, 479 };
-    long n = count(300);
+    bgi_converter_init(&cv, &s, 640, 480, sc);
+    int y0 = (480 - rows) / 2;
+    bgi_rect area = { 0, y0, 639, y0 + rows - 1 };
+    size_t off = (size_t)y0 * (size_t)sc * s.pitch, len = (size_t)rows * (size_t)sc * s.pitch;
+    /* Many short rounds, the best of each kind: on a shared machine the
+     * best round is the one nobody else interrupted, and alternating the two
+     * kinds gives both the same chances. */
+    long n = count(30.0 * 480 / rows / ((double)sc * sc / 4));
     double best_copy = 0, best_conv = 0;
-    for (int rep = 0; rep < 3; rep++) {
+    for (int rep = 0; rep < 15; rep++) {
         double t = now();
         for (long i = 0; i < n; i++)
-            memcpy(i & 1 ? other : s.base, i & 1 ? s.base : other, bytes);
+            memcpy((i & 1 ? other : s.base) + off, (i & 1 ? s.base : other) + off, len);
         double r = n / (now() - t);
         best_copy = r > best_copy ? r : best_copy;
         t = now();
         for (long i = 0; i < n; i++)
-            bgi_convert(&cv, canvas(), lut, all);
+            bgi_convert(&cv, canvas(), lut, area);
         r = n / (now() - t);
         best_conv = r > best_conv ? r : best_conv;
     }
     unsigned long long sum = 0;
     for (size_t k = 0; k < bytes; k += 4099)
         sum = sum * 31 + s.base[k];
-    report(name, best_conv, sum, best_copy, "memcpy");
+    char label[64];
+    snprintf(label, sizeof label, "%s-x%d%s", name, sc, rows < 480 ? "-band" : "");
+    report(label, best_conv, sum, best_copy, "memcpy");
     bgi_converter_free(&cv);
     free(s.base);
     free(other);
+}
+
+/* Every present figure of one page: both formats, scales 1..3 (2 is what
+ * 640x480 on a 1280x960 or larger panel gets), the whole page and a band. */
+static void present_benches(const char *kind)
+{
+    static const struct { bgi_pixfmt fmt; const char *name; } fmts[] = {
+        { BGI_PIX_XRGB8888, "present-xrgb" },
+        { BGI_PIX_RGB565, "present-565" },
+    };
+    for (int f = 0; f < 2; f++)
+        for (int sc = 1; sc <= 3; sc++)
+            for (int band = 0; band < 2; band++) {
+                char name[40];
+                snprintf(name, sizeof name, "%s%s", fmts[f].name, kind);
+                present_bench(fmts[f].fmt, name, sc, band ? 32 : 480);
+            }
 }
 
 /* A display as the real backends are to the BGI layer: present converts the
@@ -341,6 +374,24 @@ static void lazy_present_bench(void)
     free(s.base);
 }
 
+/* A page with content (lines of every colour), not a blank one: byte
+ * cells, as lab programs have; then with a true-colour bar, which makes it
+ * a page of 32-bit cells holding mostly indices; then a page of true
+ * colours only (a gradient, as WinBGIm programs draw). */
+static void present_section(long nl)
+{
+    w_lines(count(20000) < nl ? count(20000) : nl);
+    present_benches("");
+    setfillstyle(SOLID_FILL, COLOR(200, 100, 50));
+    bar(100, 100, 200, 200);
+    present_benches("-tc");
+    for (int y = 0; y < 480; y++) {
+        setcolor(COLOR(y / 2, 255 - y / 2, (y * 7) & 255));
+        line(0, y, 639, y);
+    }
+    present_benches("-rgb");
+}
+
 int main(int argc, char **argv)
 {
     scale = argc > 1 ? atof(argv[1]) : 1.0;
@@ -362,6 +413,12 @@ int main(int argc, char **argv)
     lcg_seed(1);
     for (long i = 0; i < 4 * nl; i++)
         line_xy[i] = rnd(i % 2 ? 480 : 640);
+    if (argc > 2 && !strcmp(argv[2], "present")) { /* bench SCALE present: only these */
+        present_section(nl);
+        closegraph();
+        free(line_xy);
+        return 0;
+    }
     double r = best_rate(w_lines, nl);
     unsigned long long sum = page_checksum();
     offs = malloc(sizeof(uint32_t) * 900 * (size_t)nl);
@@ -421,16 +478,7 @@ int main(int argc, char **argv)
     r = best_rate(w_clear, count(200));
     report("cleardevice", r, page_checksum(), memset_rate, "memset");
 
-    /* A page with content (lines of every colour), not a blank one: byte
-     * cells, as lab programs have; then with a true-colour bar, which
-     * makes it a page of 32-bit cells. */
-    w_lines(count(20000) < nl ? count(20000) : nl);
-    present_bench(BGI_PIX_XRGB8888, "present-xrgb");
-    present_bench(BGI_PIX_RGB565, "present-565");
-    setfillstyle(SOLID_FILL, COLOR(200, 100, 50));
-    bar(100, 100, 200, 200);
-    present_bench(BGI_PIX_XRGB8888, "present-xrgb-tc");
-    present_bench(BGI_PIX_RGB565, "present-565-tc");
+    present_section(nl);
     closegraph();
     free(line_xy);
     free(circ);

@@ -3,8 +3,12 @@
  * format, scales 1..4, odd pitches, centring and letterbox borders, dirty
  * sub-rectangles (nothing outside them written), true-colour cells, byte
  * cells of 16- and 256-colour pages (both byte paths, runs of every length
- * from odd starts, repaint after a palette change), and cropping when the
- * device is smaller than the page.
+ * from odd starts, repaint after a palette change), cells of 32-bit pages
+ * by the kinds the converter tells apart (rows all true colour, all small
+ * indices, groups of each and of mixed cells, the same runs and repaints),
+ * and cropping when the device is smaller than the page. Built twice: with
+ * the library's converter (on x86-64 the clone this CPU picks) and with
+ * convert.c compiled -DBGI_PORTABLE (the baseline loops ARM runs).
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -67,7 +71,8 @@ static void test_fit(void)
 /* A page with distinct colours everywhere: indices and true colours mixed. */
 
 /* Byte pages (never widened), as 16- and 256-colour programs leave them. */
-enum page_kind { PAGE_WIDE, PAGE_16, PAGE_MIXED };
+enum page_kind { PAGE_WIDE, PAGE_16, PAGE_MIXED, PAGE_W_RGB, PAGE_W_16, PAGE_W_ROWS };
+static bool kind_is_wide(enum page_kind k) { return k == PAGE_WIDE || k >= PAGE_W_RGB; }
 
 static uint32_t hash(uint32_t v) { return (v * 2654435761u) >> 13; }
 
@@ -92,6 +97,42 @@ static void fill_byte_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
         }
 }
 
+/*
+ * Pages of 32-bit cells, for the row kinds the converter tells apart
+ * (src/display/convert.c: all true colour, all indices < 16, else per group
+ * of 16). PAGE_W_RGB: true colours only, some with the top bits set as NOT
+ * writes leave them. PAGE_W_16: indices < 16 only, on a widened page.
+ * PAGE_W_ROWS, by row: all true colour; all < 16; < 16 with one true colour
+ * at a position that moves from row to row (every place of a group); < 16
+ * with one index >= 16 moving likewise; < 16 with one index that has bits
+ * above the low byte; any 32-bit value at all.
+ */
+static void fill_wide_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
+{
+    CHECK(bgi_canvas_widen(c) == 0, "widen");
+    for (int y = 0; y < c->h; y++)
+        for (int x = 0; x < c->w; x++) {
+            uint32_t h = hash((uint32_t)(x * 7 + y * 131) + seed) * 2654435761u;
+            uint32_t rgb = BAREBGI_RGB_FLAG | (h & 0xffffff);
+            if (h % 7 == 0)
+                rgb |= 0xf8000000u; /* what ~index leaves */
+            uint32_t v, row = (uint32_t)y % 6;
+            bool here = x == (y * 5 + (int)seed) % c->w;
+            if (kind == PAGE_W_RGB || (kind == PAGE_W_ROWS && row == 0))
+                v = rgb;
+            else if (kind == PAGE_W_16 || row == 1)
+                v = h & 15;
+            else if (row == 2)
+                v = here ? rgb : h & 15;
+            else if (row == 3)
+                v = here ? 16 + h % 240 : h & 15;
+            else if (row == 4)
+                v = here ? (h & 0x03ffff00u) | (h & 15) : h & 15;
+            else
+                v = h;
+            bgi_canvas_set(c, x, y, v);
+        }
+}
 
 /*
  * Converts rectangle r of page onto a device of dw x dh (pitch padded by pad
@@ -117,9 +158,11 @@ static void run_page_case(enum page_kind kind, bgi_pixfmt f, int lw, int lh, int
     uint32_t seed = (uint32_t)(lw + dw + scale);
     if (kind == PAGE_WIDE)
         fill_page(&page, seed);
+    else if (kind_is_wide(kind))
+        fill_wide_page(&page, kind, seed);
     else
         fill_byte_page(&page, kind, seed);
-    CHECK(page.wide == (kind == PAGE_WIDE), "page kind %d", (int)kind);
+    CHECK(page.wide == kind_is_wide(kind), "page kind %d", (int)kind);
 
     bgi_surface s = { fb, pitch, dw, dh, f };
     bgi_converter cv;
@@ -185,19 +228,19 @@ static void run_case(bgi_pixfmt f, int lw, int lh, int dw, int dh, int pad, int 
  * every place plus tails of every length), scales 1..5 (5 has no pair
  * table), and a repaint after the 16 colours changed.
  */
-static void test_byte_pages(const uint32_t *lut, const uint32_t *lut2)
+static void test_page_kinds(const uint32_t *lut, const uint32_t *lut2, int first, int last,
+                            int lw, const int *starts, size_t nstarts)
 {
-    static const int starts[] = { 0, 1, 3, 7, 8, 9, 14 };
     for (size_t i = 0; i < sizeof all_formats / sizeof all_formats[0]; i++) {
         bgi_pixfmt f = all_formats[i];
         for (int scale = 1; scale <= 5; scale++) {
-            int lw = 41, lh = 6;
+            int lh = 6;
             int dw = lw * scale + 3, dh = lh * scale + 1;
             bgi_rect all = { 0, 0, lw - 1, lh - 1 };
-            for (int kind = PAGE_16; kind <= PAGE_MIXED; kind++) {
+            for (int kind = first; kind <= last; kind++) {
                 run_page_case(kind, f, lw, lh, dw, dh, 0, scale, all, true, lut, NULL);
                 run_page_case(kind, f, lw, lh, dw, dh, 0, scale, all, true, lut, lut2);
-                for (size_t k = 0; k < sizeof starts / sizeof starts[0]; k++)
+                for (size_t k = 0; k < nstarts; k++)
                     for (int x1 = starts[k]; x1 < lw; x1++) {
                         bgi_rect r = { starts[k], 1, x1, 4 };
                         run_page_case(kind, f, lw, lh, dw, dh, 1, scale, r, false, lut, NULL);
@@ -206,11 +249,27 @@ static void test_byte_pages(const uint32_t *lut, const uint32_t *lut2)
                 run_page_case(kind, f, lw, lh, lw - 11, dh, 2, 1, all, true, lut, NULL);
             }
         }
-        run_page_case(PAGE_16, f, 640, 480, 1280, 960, 0, 0, (bgi_rect){ 0, 0, 639, 479 }, true,
+        run_page_case(first, f, 640, 480, 1280, 960, 0, 0, (bgi_rect){ 0, 0, 639, 479 }, true,
                       lut, lut2);
-        run_page_case(PAGE_MIXED, f, 640, 480, 1280, 960, 0, 0, (bgi_rect){ 3, 1, 628, 477 },
-                      false, lut, NULL);
+        run_page_case(last, f, 640, 480, 1280, 960, 0, 0, (bgi_rect){ 3, 1, 628, 477 }, false,
+                      lut, NULL);
+        run_page_case(last, f, 640, 480, 640, 480, 0, 1, (bgi_rect){ 0, 0, 639, 479 }, false,
+                      lut, lut2);
     }
+}
+
+static void test_byte_pages(const uint32_t *lut, const uint32_t *lut2)
+{
+    static const int starts[] = { 0, 1, 3, 7, 8, 9, 14 }; /* around 8-cell words */
+    test_page_kinds(lut, lut2, PAGE_16, PAGE_MIXED, 41, starts, 7);
+}
+
+/* 32-bit pages by group of 16: rows long enough for three groups and a
+ * tail, runs of every length from starts on and around group edges. */
+static void test_wide_kinds(const uint32_t *lut, const uint32_t *lut2)
+{
+    static const int starts[] = { 0, 1, 15, 17 }; /* around groups of 16 */
+    test_page_kinds(lut, lut2, PAGE_W_RGB, PAGE_W_ROWS, 53, starts, 4);
 }
 
 static void test_exhaustive(const uint32_t *lut)
@@ -279,5 +338,6 @@ int main(void)
     test_geometry();
     test_exhaustive(lut);
     test_byte_pages(lut, lut2);
+    test_wide_kinds(lut, lut2);
     return check_result("test-convert");
 }

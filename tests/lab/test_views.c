@@ -333,24 +333,22 @@ static void every_experiment_steps(void)
     lab_result_free(&r);
 }
 
-/* At 1280x800 every scene (but the animation's frames) uses the canvas,
- * not only its 640x480 corner. */
+/* At 1280x800 every scene uses the canvas, not only its 640x480 corner. */
 static void scenes_use_the_canvas(void)
 {
     char size[32];
     open_canvas(1, size, sizeof size);
     for (int i = 0; i < lab_module_count(); i++) {
         const struct lab_module *m = lab_module_at(i);
-        if (!strcmp(m->name, "animation"))
-            continue;
         struct lab_result r;
         struct lab_args a;
         CHECK(lab_args_defaults(m, &a) == 0 && lab_run(&a, &r) == 0);
         graphdefaults();
         cleardevice();
         m->draw(&a, &r);
-        int lit = 0;
-        for (int y = 40; y < 560; y++)
+        /* Right of x = 700 (the animation's first frame: its road, below y = 500). */
+        int anim = !strcmp(m->name, "animation"), lit = 0;
+        for (int y = anim ? 500 : 40; y < (anim ? 780 : 560); y++)
             for (int x = 700; x < 1280; x++)
                 lit += getpixel(x, y) != BLACK;
         CHECK_MSG(lit > 100, "%s at %s: only %d pixels right of x = 700", m->name, size, lit);

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "lab.h"
+#include "views.h"
 #include "motion.h"
 
 #define PI 3.14159265358979323846
@@ -25,12 +26,17 @@ static const struct lab_param params[] = {
     { "delay", LAB_INT, 0, 2000, "40", NULL, "milliseconds between frames", 0, 0 },
 };
 
+/* The scenes are laid out for 640x480; z stretches them over the canvas
+ * (lab_scene_zoom640, 1 at 640x480), S() maps a length or coordinate. */
+static double z = 1;
+#define S(v) lab_iround((v) * z)
+
 static void car(const struct lab_anim_frame *f)
 {
-    int x = lab_iround(f->x), y = lab_iround(f->y), r = (int)LAB_CAR_WHEEL_R;
-    int body[] = { x, y - 20, x + 140, y - 20, x + 140, y - 45, x + 105, y - 48, x + 85, y - 75,
-                   x + 35, y - 75, x + 15, y - 48, x, y - 45 };
-    int glass[] = { x + 40, y - 70, x + 80, y - 70, x + 97, y - 49, x + 24, y - 49 };
+    int x = S(f->x), y = S(f->y), r = S(LAB_CAR_WHEEL_R);
+    int body[] = { x, y - S(20), x + S(140), y - S(20), x + S(140), y - S(45), x + S(105), y - S(48),
+                   x + S(85), y - S(75), x + S(35), y - S(75), x + S(15), y - S(48), x, y - S(45) };
+    int glass[] = { x + S(40), y - S(70), x + S(80), y - S(70), x + S(97), y - S(49), x + S(24), y - S(49) };
 
     setcolor(WHITE);
     setfillstyle(SOLID_FILL, LIGHTRED);
@@ -39,7 +45,7 @@ static void car(const struct lab_anim_frame *f)
     fillpoly(4, glass);
     /* wheels roll: the spokes turn by distance / radius (clockwise on screen) */
     for (int w = 0; w < 2; w++) {
-        int cx = x + (w ? 110 : 30), cy = y - 20 + 6;
+        int cx = x + S(w ? 110 : 30), cy = y - S(20 - 6);
         setfillstyle(SOLID_FILL, DARKGRAY);
         setcolor(LIGHTGRAY);
         fillellipse(cx, cy, r, r);
@@ -53,14 +59,14 @@ static void car(const struct lab_anim_frame *f)
 
 static void ball(const struct lab_anim_frame *f)
 {
-    int x = lab_iround(f->x), y = lab_iround(f->y), r = (int)LAB_BALL_R;
+    int x = S(f->x), y = S(f->y), r = S(LAB_BALL_R);
     /* the shadow shrinks as the ball rises */
     double up = (LAB_BALL_FLOOR - f->y) / (LAB_BALL_FLOOR - LAB_BALL_TOP);
     int sr = lab_iround(r * (1.0 - 0.6 * up));
 
     setcolor(DARKGRAY);
     setfillstyle(SOLID_FILL, DARKGRAY);
-    fillellipse(x, (int)LAB_BALL_FLOOR + r + 4, sr > 1 ? sr : 1, 3);
+    fillellipse(x, S(LAB_BALL_FLOOR) + r + S(4), sr > 1 ? sr : 1, S(3));
     setcolor(YELLOW);
     setfillstyle(SOLID_FILL, f->bounce ? WHITE : YELLOW);
     fillellipse(x, y, r, r);
@@ -75,23 +81,23 @@ static void hand(int cx, int cy, double deg, int len, int color)
 
 static void clock_face(const struct lab_anim_frame *f)
 {
-    int cx = 320, cy = 250, r = 160;
+    int cx = S(320), cy = S(250), r = S(160);
 
     setcolor(WHITE);
     circle(cx, cy, r);
     for (int i = 0; i < 60; i++) {
         double a = i * PI / 30;
-        int in = i % 5 ? r - 8 : r - 20;
+        int in = i % 5 ? r - S(8) : r - S(20);
         line(cx + lab_iround(in * sin(a)), cy - lab_iround(in * cos(a)),
              cx + lab_iround(r * sin(a)), cy - lab_iround(r * cos(a)));
     }
     setlinestyle(SOLID_LINE, 0, THICK_WIDTH);
-    hand(cx, cy, f->hour, 90, LIGHTCYAN);
-    hand(cx, cy, f->min, 130, LIGHTGREEN);
+    hand(cx, cy, f->hour, S(90), LIGHTCYAN);
+    hand(cx, cy, f->min, S(130), LIGHTGREEN);
     setlinestyle(SOLID_LINE, 0, NORM_WIDTH);
-    hand(cx, cy, f->sec, 145, LIGHTRED);
+    hand(cx, cy, f->sec, S(145), LIGHTRED);
     setfillstyle(SOLID_FILL, WHITE);
-    fillellipse(cx, cy, 4, 4);
+    fillellipse(cx, cy, S(4), S(4));
 }
 
 void lab_anim_draw_frame(enum lab_anim_scene scene, int k)
@@ -99,19 +105,25 @@ void lab_anim_draw_frame(enum lab_anim_scene scene, int k)
     struct lab_anim_frame f;
 
     lab_anim_frame(scene, k, &f);
+    z = lab_scene_zoom640();
     if (scene == LAB_ANIM_CAR) {
         setcolor(DARKGRAY);
-        line(0, (int)f.y + 1, getmaxx(), (int)f.y + 1);
+        line(0, S((int)f.y + 1), getmaxx(), S((int)f.y + 1));
         car(&f);
     } else if (scene == LAB_ANIM_BALL) {
+        int floor_y = S((int)(LAB_BALL_FLOOR + LAB_BALL_R + 1));
         setcolor(DARKGRAY);
-        line(0, (int)(LAB_BALL_FLOOR + LAB_BALL_R + 1), getmaxx(), (int)(LAB_BALL_FLOOR + LAB_BALL_R + 1));
-        rectangle((int)LAB_BALL_LEFT - 1, 40, (int)LAB_BALL_RIGHT + 1, (int)(LAB_BALL_FLOOR + LAB_BALL_R + 1));
+        line(0, floor_y, getmaxx(), floor_y);
+        rectangle(S((int)LAB_BALL_LEFT - 1), S(40), S((int)LAB_BALL_RIGHT + 1), floor_y);
         ball(&f);
     } else {
         clock_face(&f);
     }
-    lab_label(8, getmaxy() - 12, LIGHTGRAY, "frame %d", k);
+    struct lab_frame fr;
+    lab_frame_current(&fr);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, fr.scale);
+    lab_label(8 * fr.scale, getmaxy() - 12 * fr.scale, LIGHTGRAY, "frame %d", k);
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, 1);
 }
 
 int lab_anim_run(enum lab_anim_scene scene, int first, int n, int ms,

@@ -8,8 +8,13 @@ fuzz_targets = {
   'api' : files('fuzz_api.c'),
   'chr' : files('fuzz_chr.c'),
   'image' : files('fuzz_image.c'),
+  'check-stdin' : files('fuzz_check_stdin.c', '../../src/app/check_spec.c'),
 }
-fuzz_target_deps = {}
+fuzz_target_deps = {
+  # bgilab check's --stdin templates: the lab's modules, bgilab's check_spec.c
+  'check-stdin' : [declare_dependency(link_with : liblab,
+                                      include_directories : [lab_inc, include_directories('../../src/app')])],
+}
 # seeds outside the repo (read only), e.g. the installed fonts
 fuzz_seed_dirs = {'jhf' : [get_option('hershey_dir')]}
 

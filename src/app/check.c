@@ -165,7 +165,7 @@ int check_program(const struct check_spec *spec, const struct lab_args *user, in
         char shot[4096], reason[1200] = "";
         snprintf(shot, sizeof shot, "%s/case%d.png", o->workdir, i);
         struct check_run run;
-        if (check_run_program(prog, input, shot, o->timeout_s, &run) < 0) {
+        if (check_run_program(prog, input, shot, o->timeout_s, o->text, &run) < 0) {
             lab_result_free(&r);
             return -1;
         }
@@ -199,6 +199,11 @@ int check_program(const struct check_spec *spec, const struct lab_args *user, in
                 ;
             else
                 join_reasons(&g, spec, reason, sizeof reason);
+            if (g.other > 0) { /* said, so a teacher knows it was seen and left out */
+                size_t w = strlen(reason);
+                snprintf(reason + w, sizeof reason - w, "%s%d pixels of other drawing (text, axes, "
+                         "...) not graded", w ? "; " : "", g.other);
+            }
             if (o->out && (!pictured || (!pass && v->failed_case < 0))) {
                 char title[160];
                 snprintf(title, sizeof title, "bgilab check %s, input set %s: %s", m->name, label,
@@ -236,7 +241,7 @@ static void check_usage(FILE *f)
 {
     fprintf(f,
             "usage: bgilab check EXPERIMENT PROGRAM [--PARAM VALUE ...] [--stdin TEXT]\n"
-            "                    [--out FILE.png] [--timeout SECONDS]\n"
+            "                    [--out FILE.png] [--timeout SECONDS] [--text]\n"
             "       bgilab check EXPERIMENT --class DIR [--report DIR] [--cc COMMAND]\n"
             "  runs a student's program (an executable, or a .c/.cpp file compiled first)\n"
             "  on the memory backend with the experiment's inputs on its standard input,\n"
@@ -247,6 +252,8 @@ static void check_usage(FILE *f)
             "                   --stdin '{x1} {y1} {x2} {y2}' for another order\n"
             "  --out FILE.png   the differences marked on a zoomed grid (the first wrong set)\n"
             "  --timeout S      CPU seconds a run may take (default 5; twice that in real time)\n"
+            "  --text           its printf prompts and scanf answers drawn on its picture\n"
+            "                   too, as DOS showed them (BGI_TEXTLAYER=1; not graded)\n"
             "  --class DIR      every *.c, *.cpp and executable in DIR: one line each, and\n"
             "                   class.csv, class.html and pictures in --report DIR\n"
             "                   (default ./check-EXPERIMENT)\n"
@@ -311,6 +318,10 @@ int cmd_check(int argc, char **argv)
         if (!strcmp(opt, "--help") || !strcmp(opt, "-h")) {
             spec_help(spec, stdout);
             return 0;
+        }
+        if (!strcmp(opt, "--text")) {
+            o.text = 1;
+            continue;
         }
         if (strncmp(opt, "--", 2) != 0) {
             if (prog) {

@@ -50,10 +50,11 @@ struct check_run {
     char output[512];     /* the start of what it printed (stdout and stderr) */
 };
 /* check_run_program - runs prog on the memory backend with input on stdin,
- * its picture written to shot (BGI_SNAPSHOT). Returns 0, or -1 if it could
- * not be started (message on stderr). */
+ * its picture written to shot (BGI_SNAPSHOT); text: its printf/scanf text
+ * on that picture too (BGI_TEXTLAYER=1). Returns 0, or -1 if it could not
+ * be started (message on stderr). */
 int check_run_program(const char *prog, const char *input, const char *shot, unsigned timeout_s,
-                      struct check_run *o);
+                      int text, struct check_run *o);
 
 /* check_picture - the differences of g marked on a zoomed grid, as PNG. */
 int check_picture(const struct lab_grade *g, const struct lab_result *ref, const char *title,
@@ -71,6 +72,7 @@ struct check_opts {
     const char *out;      /* --out FILE.png */
     unsigned timeout_s;
     int quiet;            /* no per-case lines (class mode) */
+    int text;             /* --text: the program's prompts and answers on its picture */
     const char *workdir;  /* where snapshots go */
 };
 /* check_program - runs every case (or the user's one set: cases = NULL

@@ -150,11 +150,15 @@ int check_one(const struct check_spec *spec, const struct lab_args *a, int user_
     int rc = check_program(spec, a, user_set, exe, o, &v);
     if (rc < 0)
         return 1;
-    if (rc == 0)
-        printf("RIGHT: %s on all %d input set%s\n", spec->module, v.cases, v.cases == 1 ? "" : "s");
+    const char *hint = o->out ? "" : " (--out FILE.png marks the differences)";
+    if (rc == 0 && v.cases == 1)
+        printf("RIGHT: %s on these inputs\n", spec->module);
+    else if (rc == 0)
+        printf("RIGHT: %s on all %d input sets\n", spec->module, v.cases);
+    else if (v.cases == 1)
+        printf("WRONG on these inputs%s\n", hint);
     else
-        printf("WRONG: %d of %d input sets%s\n", v.cases - v.passed, v.cases,
-               o->out ? "" : " (--out FILE.png marks the differences)");
+        printf("WRONG: %d of %d input sets%s\n", v.cases - v.passed, v.cases, hint);
     if (o->out)
         printf("wrote %s\n", o->out);
     return rc;

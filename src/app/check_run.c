@@ -24,7 +24,8 @@
 
 #include "check.h"
 
-static void child(const char *prog, int in_fd, int out_fd, const char *shot, unsigned timeout_s)
+static void child(const char *prog, int in_fd, int out_fd, const char *shot, unsigned timeout_s,
+                  int text)
 {
     setpgid(0, 0);
     dup2(in_fd, 0);
@@ -38,6 +39,10 @@ static void child(const char *prog, int in_fd, int out_fd, const char *shot, uns
     unsetenv("BGI_SIZE");
     unsetenv("BGI_INPUT");
     unsetenv("BGI_REALTIME");
+    if (text)
+        setenv("BGI_TEXTLAYER", "1", 1);
+    else
+        unsetenv("BGI_TEXTLAYER");
     struct rlimit cpu = { timeout_s, timeout_s + 1 };
     setrlimit(RLIMIT_CPU, &cpu);
     char *argv[] = { (char *)prog, NULL };
@@ -54,7 +59,7 @@ static double now_s(void)
 }
 
 int check_run_program(const char *prog, const char *input, const char *shot, unsigned timeout_s,
-                      struct check_run *o)
+                      int text, struct check_run *o)
 {
     memset(o, 0, sizeof *o);
     unlink(shot);
@@ -79,7 +84,7 @@ int check_run_program(const char *prog, const char *input, const char *shot, uns
     }
     if (pid == 0) {
         close(in[1]);
-        child(prog, in[0], out_fd, shot, timeout_s);
+        child(prog, in[0], out_fd, shot, timeout_s, text);
     }
     close(in[0]);
     /* The inputs are a line or two: far below a pipe's buffer, so this

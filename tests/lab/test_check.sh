@@ -51,6 +51,11 @@ fi
 # ties: on "upwards" (y = 400 - 0.625k) the DDA rounds x.5 up, Bresenham down
 check "DDA accepted as Bresenham" 0 run bresenham-line dda_right
 has "DDA ties" "$T/out" "upwards        100 500 400 150        right: 50 pixels chosen the other way at exact ties (x.5)"
+hasnt "DDA right" "$T/out" "other drawing"
+# its prompt on its picture (BGI_TEXTLAYER): seen, not graded
+check "DDA right --text" 0 run dda-line dda_right --text
+has "DDA right --text" "$T/out" "gentle         100 500 100 260        right: "
+has "DDA right --text" "$T/out" "pixels of other drawing (text, axes, ...) not graded"
 check "Bresenham right, no closegraph, prints" 0 run bresenham-line bresenham_right
 check "Bresenham accepted as DDA" 0 run dda-line bresenham_right
 check "midpoint right" 0 run midpoint-circle midpoint_right

@@ -2,6 +2,7 @@
 #include "display.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,21 +18,59 @@ const bgi_backend_ops *const bgi_backends[] = {
     NULL,
 };
 
-static int try_open(bgi_display *d, const bgi_backend_ops *ops, int w, int h, bool probing)
+/* Opens one backend. Its reason for failing goes to why[] (prefixed with its
+ * name); the caller decides how loudly to say it. */
+static int try_open(bgi_display *d, const bgi_backend_ops *ops, int w, int h, bool probing,
+                    char *why, size_t whylen)
 {
-    char why[256] = "";
+    char own[256] = "";
     memset(d, 0, sizeof *d);
     d->ops = ops;
     d->w = w;
     d->h = h;
     d->probing = probing;
-    int rc = ops->open(d, w, h, why, sizeof why);
+    int rc = ops->open(d, w, h, own, sizeof own);
     if (rc == 0)
         return 0;
     if (rc > 0)
         rc = -EIO;
-    bgi_log_error("%s: %s", ops->name, why[0] ? why : strerror(-rc));
+    snprintf(why, whylen, "%s: %s", ops->name, own[0] ? own : strerror(-rc));
     memset(d, 0, sizeof *d);
+    return rc;
+}
+
+enum { MAX_BACKENDS = 8 };
+
+/*
+ * auto: each backend in turn. A failed probe is only a debug message at
+ * once (an fbdev-only machine must not print "no DRM device" on every run);
+ * its reason is kept, and all of them are shown as errors only when no
+ * display opens and the memory fallback takes over, which is when the user
+ * needs to know why. -EBUSY (another program draws on this console or owns
+ * the DRM device here) ends the search: another device on the same screen
+ * would draw invisibly, and the memory fallback would hide the refusal.
+ */
+static int open_auto(bgi_display *d, int w, int h)
+{
+    char why[MAX_BACKENDS][256];
+    int nwhy = 0, rc = -ENODEV;
+    for (int i = 0; bgi_backends[i]; i++) {
+        const bgi_backend_ops *ops = bgi_backends[i];
+        if (ops == &bgi_backend_memory)
+            for (int k = 0; k < nwhy; k++)
+                bgi_log_error("%s", why[k]);
+        char *slot = why[nwhy < MAX_BACKENDS ? nwhy : MAX_BACKENDS - 1];
+        rc = try_open(d, ops, w, h, true, slot, sizeof why[0]);
+        if (rc == 0)
+            return 0;
+        if (rc == -EBUSY) {
+            bgi_log_error("%s", slot);
+            return rc;
+        }
+        bgi_log_debug("%s (trying the next backend)", slot);
+        if (nwhy < MAX_BACKENDS)
+            nwhy++;
+    }
     return rc;
 }
 
@@ -39,18 +78,16 @@ int bgi_display_open(bgi_display *d, const char *name, int w, int h)
 {
     if (!name)
         name = getenv("BGI_BACKEND");
-    if (!name || !*name || strcmp(name, "auto") == 0) {
-        int rc = -ENODEV;
-        for (int i = 0; bgi_backends[i]; i++) {
-            rc = try_open(d, bgi_backends[i], w, h, true);
-            if (rc == 0)
-                return 0;
-        }
-        return rc;
-    }
+    if (!name || !*name || strcmp(name, "auto") == 0)
+        return open_auto(d, w, h);
     for (int i = 0; bgi_backends[i]; i++)
-        if (strcmp(bgi_backends[i]->name, name) == 0)
-            return try_open(d, bgi_backends[i], w, h, false);
+        if (strcmp(bgi_backends[i]->name, name) == 0) {
+            char why[256];
+            int rc = try_open(d, bgi_backends[i], w, h, false, why, sizeof why);
+            if (rc)
+                bgi_log_error("%s", why);
+            return rc;
+        }
     memset(d, 0, sizeof *d);
     if (strcmp(name, "drm") == 0)
         bgi_log_error("drm: not built in (libdrm was not found at build time); "

@@ -77,8 +77,12 @@ extern const bgi_backend_ops bgi_backend_drm; /* defined only when built with li
 /*
  * Opens the backend named by `name`; NULL means the environment's
  * BGI_BACKEND, and that unset, empty or "auto" means each in turn. For
- * auto, each failure is reported as one line "barebgi: <backend>: <why>" on
- * stderr (through the log handler). Returns 0 or the last negative errno.
+ * auto, a failed probe is a debug message when a later display opens; when
+ * only the memory fallback is left, every probe's reason is reported as one
+ * error line "barebgi: <backend>: <why>" (through the log handler) first. A
+ * backend answering -EBUSY (the console or device is another live
+ * program's) ends auto with that error: nothing else is tried. A named
+ * backend's failure is reported as an error. Returns 0 or a negative errno.
  */
 int bgi_display_open(bgi_display *d, const char *name, int w, int h);
 /* Closes the backend (restoring the console and the saved mode); safe to call twice. */

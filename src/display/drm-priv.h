@@ -25,6 +25,8 @@ typedef struct drm_out {
     char path[64];
     uint32_t conn_id, crtc_id;
     drmModeModeInfo mode;
+    drmModeModeInfo *modes; /* the connector's, for a smaller one when video memory is short */
+    int nmodes;
     uint32_t fourcc;   /* DRM_FORMAT_XRGB8888 or RGB565 ... */
     bgi_pixfmt fmt;
     drmModeCrtc *saved; /* the CRTC as we found it, restored at close */
@@ -37,9 +39,14 @@ typedef struct drm_out {
 } drm_out;
 
 /* Finds a card (BGI_DRM_DEVICE or the first /dev/dri/card* with dumb buffers
- * and a connected connector), the mode (BGI_MODE=WxH or the preferred one),
- * a CRTC and the pixel format the primary plane takes. Fills o (fd open,
- * master held). Returns 0 or a negative errno with one line in why[]. */
-int bgi_drm_setup(drm_out *o, char *why, size_t whylen);
+ * and a connected connector), the mode for a w x h picture (BGI_MODE=WxH, or
+ * the preferred one unless it shows the picture at 1x: see pick_mode), a
+ * CRTC and the pixel format the primary plane takes. Fills o (fd open,
+ * master held, the connector's modes copied). Returns 0 or a negative errno
+ * with one line in why[]. */
+int bgi_drm_setup(drm_out *o, int w, int h, char *why, size_t whylen);
+/* Sets o->mode to the largest of the connector's modes smaller than it that
+ * still holds the w x h picture at 1x; false when there is none. */
+bool bgi_drm_smaller_mode(drm_out *o, int w, int h);
 
 #endif

@@ -1,6 +1,8 @@
 /* drm-setup.c - choosing card, connector, mode, CRTC and pixel format. */
 #include "drm-priv.h"
 
+#include "../bgi/log.h"
+
 #include <dirent.h>
 #include <drm_fourcc.h>
 #include <errno.h>
@@ -15,13 +17,39 @@ static const char *errno_hint(int e)
     return e == EACCES || e == EPERM ? " (add the user to the video group)" : "";
 }
 
-/* The mode to use: BGI_MODE=WxH when the connector has it, else preferred, else first. */
-static bool pick_mode(const drmModeConnector *c, drmModeModeInfo *out, char *why, size_t whylen)
+/* What a mode shows of a w x h picture: the integer scale and the share of
+ * the mode's pixels the scaled picture covers (in 1/10000). */
+static int mode_scale(const drmModeModeInfo *m, int w, int h, int *cover)
+{
+    int s = (int)m->hdisplay / w < (int)m->vdisplay / h ? (int)m->hdisplay / w
+                                                         : (int)m->vdisplay / h;
+    long long area = (long long)m->hdisplay * m->vdisplay;
+    *cover = s < 1 || area == 0 ? 0 : (int)((long long)w * s * h * s * 10000 / area);
+    return s;
+}
+
+static bool usable_mode(const drmModeModeInfo *m)
+{
+    return m->hdisplay > 0 && m->vdisplay > 0 &&
+           !(m->flags & (DRM_MODE_FLAG_INTERLACE | DRM_MODE_FLAG_DBLSCAN));
+}
+
+/*
+ * The mode to use for a w x h picture: BGI_MODE=WxH when the connector has
+ * it; else the preferred mode (else the first), unless that shows the
+ * picture at 1x (640x480 on 1280x800, 1366x768, 1440x900: a third of the
+ * screen): then the mode where the integer-scaled picture covers the most of
+ * the panel, the larger scale first on a tie (1280x960 at 2x rather than
+ * 640x480 at 1x), the connector's order after that.
+ */
+static bool pick_mode(const drmModeConnector *c, int w, int h, drmModeModeInfo *out, char *why,
+                      size_t whylen)
 {
     const char *want = getenv("BGI_MODE");
     unsigned ww = 0, wh = 0;
-    if (want && *want && sscanf(want, "%ux%u", &ww, &wh) != 2) {
-        snprintf(why, whylen, "BGI_MODE=%s: expected WIDTHxHEIGHT", want);
+    char extra;
+    if (want && *want && (sscanf(want, "%ux%u%c", &ww, &wh, &extra) != 2 || !ww || !wh)) {
+        snprintf(why, whylen, "BGI_MODE=%s: expected WIDTHxHEIGHT, e.g. 1280x960", want);
         return false;
     }
     int best = -1;
@@ -34,10 +62,75 @@ static bool pick_mode(const drmModeConnector *c, drmModeModeInfo *out, char *why
             best = i;
     }
     if (best < 0) {
-        snprintf(why, whylen, "BGI_MODE=%s: the display has no such mode", want);
+        char list[160] = "";
+        size_t n = 0;
+        for (int i = 0; i < c->count_modes && n + 12 < sizeof list; i++) {
+            bool dup = false;
+            for (int j = 0; j < i; j++)
+                dup |= c->modes[j].hdisplay == c->modes[i].hdisplay &&
+                       c->modes[j].vdisplay == c->modes[i].vdisplay;
+            if (!dup)
+                n += (size_t)snprintf(list + n, sizeof list - n, "%s%ux%u", n ? " " : "",
+                                      c->modes[i].hdisplay, c->modes[i].vdisplay);
+        }
+        snprintf(why, whylen, "BGI_MODE=%s: the display has no such mode (it has: %s)", want,
+                 list);
         return false;
     }
+    int cover, scale = mode_scale(&c->modes[best], w, h, &cover);
+    if (ww) {
+        bgi_log_debug("drm: BGI_MODE=%s: %ux%u shows %dx%d at %dx (%d%% of the screen)", want,
+                      ww, wh, w, h, scale, cover / 100);
+    } else if (scale <= 1) {
+        const drmModeModeInfo *pref = &c->modes[best];
+        int pick = best, pick_scale = scale, pick_cover = cover;
+        for (int i = 0; i < c->count_modes; i++) {
+            int ci, si = mode_scale(&c->modes[i], w, h, &ci);
+            if (!usable_mode(&c->modes[i]) || si < 1)
+                continue;
+            if (ci > pick_cover || (ci == pick_cover && si > pick_scale)) {
+                pick = i;
+                pick_scale = si;
+                pick_cover = ci;
+            }
+        }
+        if (pick != best)
+            bgi_log_debug("drm: the preferred mode %ux%u shows %dx%d at %dx (%d%% of the "
+                          "screen); choosing %ux%u: %dx, %d%% (BGI_MODE=WxH chooses another)",
+                          pref->hdisplay, pref->vdisplay, w, h, scale, cover / 100,
+                          c->modes[pick].hdisplay, c->modes[pick].vdisplay, pick_scale,
+                          pick_cover / 100);
+        else
+            bgi_log_debug("drm: mode %ux%u: %dx, %d%% of the screen (no mode of the display "
+                          "does better)", pref->hdisplay, pref->vdisplay, scale, cover / 100);
+        best = pick;
+    } else {
+        bgi_log_debug("drm: the preferred mode %ux%u shows %dx%d at %dx (%d%% of the screen)",
+                      c->modes[best].hdisplay, c->modes[best].vdisplay, w, h, scale,
+                      cover / 100);
+    }
     *out = c->modes[best];
+    return true;
+}
+
+bool bgi_drm_smaller_mode(drm_out *o, int w, int h)
+{
+    long long area = (long long)o->mode.hdisplay * o->mode.vdisplay, best_area = 0;
+    int best = -1;
+    for (int i = 0; i < o->nmodes; i++) {
+        const drmModeModeInfo *m = &o->modes[i];
+        long long a = (long long)m->hdisplay * m->vdisplay;
+        int cover;
+        if (!usable_mode(m) || a >= area || mode_scale(m, w, h, &cover) < 1)
+            continue;
+        if (a > best_area || (a == best_area && m->type & DRM_MODE_TYPE_PREFERRED)) {
+            best = i;
+            best_area = a;
+        }
+    }
+    if (best < 0)
+        return false;
+    o->mode = o->modes[best];
     return true;
 }
 
@@ -119,7 +212,7 @@ static void pick_format(drm_out *o, const drmModeRes *res)
 }
 
 /* Tries one card. Returns 0 (o filled, fd kept) or a negative errno with why[]. */
-static int try_card(drm_out *o, const char *path, char *why, size_t whylen)
+static int try_card(drm_out *o, const char *path, int w, int h, char *why, size_t whylen)
 {
     int fd = open(path, O_RDWR | O_CLOEXEC);
     if (fd < 0) {
@@ -148,11 +241,16 @@ static int try_card(drm_out *o, const char *path, char *why, size_t whylen)
             continue;
         if (c->connection == DRM_MODE_CONNECTED && c->count_modes > 0) {
             o->fd = fd;
-            if (!pick_mode(c, &o->mode, why, whylen)) {
+            if (!pick_mode(c, w, h, &o->mode, why, whylen)) {
                 rc = -EINVAL;
             } else if (!(o->crtc_id = pick_crtc(fd, res, c))) {
                 snprintf(why, whylen, "%s: no CRTC for the connected display", path);
+            } else if (!(o->modes = malloc((size_t)c->count_modes * sizeof *o->modes))) {
+                snprintf(why, whylen, "out of memory");
+                rc = -ENOMEM;
             } else {
+                memcpy(o->modes, c->modes, (size_t)c->count_modes * sizeof *o->modes);
+                o->nmodes = c->count_modes;
                 o->conn_id = c->connector_id;
                 pick_format(o, res);
                 rc = 0;
@@ -172,18 +270,21 @@ static int try_card(drm_out *o, const char *path, char *why, size_t whylen)
     if (rc != 0) {
         close(fd);
         o->fd = -1;
+        free(o->modes);
+        o->modes = NULL;
+        o->nmodes = 0;
         return rc;
     }
     snprintf(o->path, sizeof o->path, "%s", path);
     return 0;
 }
 
-int bgi_drm_setup(drm_out *o, char *why, size_t whylen)
+int bgi_drm_setup(drm_out *o, int w, int h, char *why, size_t whylen)
 {
     const char *dev = getenv("BGI_DRM_DEVICE");
     o->fd = -1;
     if (dev && *dev)
-        return try_card(o, dev, why, whylen);
+        return try_card(o, dev, w, h, why, whylen);
     /* Card numbers are not stable (Raspberry Pi: the v3d render node may be
      * card0): try each card in order until one drives a display. */
     char first_why[256] = "";
@@ -195,7 +296,7 @@ int bgi_drm_setup(drm_out *o, char *why, size_t whylen)
         if (access(path, F_OK) != 0)
             continue;
         any = true;
-        int rc = try_card(o, path, why, whylen);
+        int rc = try_card(o, path, w, h, why, whylen);
         if (rc == 0)
             return 0;
         /* Report the most telling reason: a permission or busy error beats

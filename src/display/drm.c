@@ -146,7 +146,48 @@ static void drm_free(drm_out *o)
         drmModeFreeCrtc(o->saved);
     if (o->fd >= 0)
         close(o->fd);
+    free(o->modes);
     free(o);
+}
+
+static bool no_memory(int rc) { return rc == -ENOMEM || rc == -ENOSPC || rc == -E2BIG; }
+
+/* The buffers for o->mode, and buffer 0 on the screen. With two buffers
+ * that do not fit in video memory together, one (said once). Returns 0, or
+ * a negative errno with why[] (no buffer left). */
+static int show_mode(drm_out *o, int w, int h, int nbuf, char *why, size_t whylen)
+{
+    o->nbuf = nbuf;
+    for (int i = 0; i < o->nbuf; i++) {
+        int rc = buf_create(o, &o->buf[i], w, h);
+        if (rc && i == 1) { /* one buffer will do */
+            bgi_log_info("drm: %s: no memory for a second %ux%u buffer (%s); drawing into one",
+                         o->path, o->mode.hdisplay, o->mode.vdisplay, strerror(-rc));
+            o->nbuf = 1;
+        } else if (rc) {
+            snprintf(why, whylen, "%s: dumb buffer %ux%u %s: %s", o->path, o->mode.hdisplay,
+                     o->mode.vdisplay, bgi_pixfmt_name(o->fmt), strerror(-rc));
+            return rc;
+        }
+    }
+    o->front = 0;
+    if (set_crtc(o, 0) == 0)
+        return 0;
+    int e = errno;
+    if (o->nbuf == 2 && no_memory(-e)) {
+        buf_destroy(o, &o->buf[1]);
+        o->nbuf = 1;
+        if (set_crtc(o, 0) == 0) {
+            bgi_log_info("drm: %s: two %ux%u buffers do not fit in video memory (%s); "
+                         "drawing into one", o->path, o->mode.hdisplay, o->mode.vdisplay,
+                         strerror(e));
+            return 0;
+        }
+        e = errno;
+    }
+    snprintf(why, whylen, "%s: setting mode %ux%u: %s", o->path, o->mode.hdisplay,
+             o->mode.vdisplay, strerror(e));
+    return -e;
 }
 
 static int drm_open(bgi_display *d, int w, int h, char *why, size_t whylen)
@@ -156,25 +197,12 @@ static int drm_open(bgi_display *d, int w, int h, char *why, size_t whylen)
         snprintf(why, whylen, "out of memory");
         return -ENOMEM;
     }
-    int rc = bgi_drm_setup(o, why, whylen);
+    int rc = bgi_drm_setup(o, w, h, why, whylen);
+    if (rc == -EBUSY && !bgi_console_own_vt())
+        rc = -EPERM; /* not on a console (a desktop's terminal): auto may try the others */
     if (rc) {
         free(o);
         return rc;
-    }
-    const char *nb = getenv("BGI_DRM_BUFFERS");
-    o->nbuf = nb && strcmp(nb, "1") == 0 ? 1 : 2;
-    for (int i = 0; i < o->nbuf; i++) {
-        rc = buf_create(o, &o->buf[i], w, h);
-        if (rc && i == 1) { /* one buffer will do */
-            o->nbuf = 1;
-            rc = 0;
-        }
-        if (rc) {
-            snprintf(why, whylen, "%s: dumb buffer %ux%u %s: %s", o->path, o->mode.hdisplay,
-                     o->mode.vdisplay, bgi_pixfmt_name(o->fmt), strerror(-rc));
-            drm_free(o);
-            return rc;
-        }
     }
     o->saved = drmModeGetCrtc(o->fd, o->crtc_id);
 
@@ -183,6 +211,10 @@ static int drm_open(bgi_display *d, int w, int h, char *why, size_t whylen)
     rc = bgi_console_open(d, &hooks, cwhy, sizeof cwhy);
     if (rc == 0) {
         o->console = true;
+    } else if (rc == -EBUSY) { /* a live program on this console: never draw over it */
+        snprintf(why, whylen, "%s", cwhy);
+        drm_free(o);
+        return rc;
     } else if (d->probing) {
         snprintf(why, whylen, "%s (set BGI_BACKEND=drm to draw anyway)", cwhy);
         drm_free(o);
@@ -191,17 +223,25 @@ static int drm_open(bgi_display *d, int w, int h, char *why, size_t whylen)
         bgi_log_info("drm: %s; drawing without owning the console", cwhy);
     }
 
-    o->front = 0;
-    if (set_crtc(o, 0) != 0) {
-        int e = errno;
-        snprintf(why, whylen, "%s: setting mode %ux%u: %s", o->path, o->mode.hdisplay,
-                 o->mode.vdisplay, strerror(e));
+    const char *nb = getenv("BGI_DRM_BUFFERS");
+    int nbuf = nb && strcmp(nb, "1") == 0 ? 1 : 2;
+    /* A mode whose one buffer does not fit either: the next smaller one. */
+    while ((rc = show_mode(o, w, h, nbuf, why, whylen)) != 0) {
+        unsigned ow = o->mode.hdisplay, oh = o->mode.vdisplay;
+        for (int i = 0; i < 2; i++)
+            buf_destroy(o, &o->buf[i]);
+        if (!no_memory(rc) || !bgi_drm_smaller_mode(o, w, h))
+            break;
+        bgi_log_info("drm: %s: %ux%u does not fit in video memory (%s); trying %ux%u", o->path,
+                     ow, oh, strerror(-rc), o->mode.hdisplay, o->mode.vdisplay);
+    }
+    if (rc) {
         if (o->console)
             bgi_console_close(); /* restores the saved CRTC too */
         else
             drm_restore(o);
         drm_free(o);
-        return -e;
+        return rc;
     }
     d->priv = o;
     d->dev_w = o->mode.hdisplay;
@@ -213,6 +253,20 @@ static int drm_open(bgi_display *d, int w, int h, char *why, size_t whylen)
     bgi_log_debug("drm: %s %ux%u@%u %s, %d buffer(s), scale %d", o->path, o->mode.hdisplay,
                   o->mode.vdisplay, o->mode.vrefresh, d->format, o->nbuf, d->scale);
     return 0;
+}
+
+/* From two buffers to one: the one on the screen becomes buffer 0, the
+ * other is freed (its video memory may be what was missing). */
+static void one_buffer(drm_out *o)
+{
+    if (o->front == 1) {
+        drm_buf t = o->buf[0];
+        o->buf[0] = o->buf[1];
+        o->buf[1] = t;
+        o->front = 0;
+    }
+    buf_destroy(o, &o->buf[1]);
+    o->nbuf = 1;
 }
 
 static void dirty(drm_out *o, drm_buf *b, bgi_rect r)
@@ -260,20 +314,28 @@ static int drm_present(bgi_display *d, const bgi_canvas *page, const uint32_t *l
     if (drmModePageFlip(o->fd, o->crtc_id, b->fb_id, DRM_MODE_PAGE_FLIP_EVENT, o) == 0) {
         o->flip_pending = true;
         o->front = bi;
-    } else if (set_crtc(o, bi) == 0) {
-        /* No flips here (or refused once): show it by mode set, draw in place from now on. */
-        bgi_log_debug("drm: page flip failed (%s); drawing into one buffer", strerror(errno));
-        o->front = bi;
-        o->nbuf = 1;
-        if (bi == 1) { /* keep buffer index 0 the one in use */
-            drm_buf t = o->buf[0];
-            o->buf[0] = o->buf[1];
-            o->buf[1] = t;
-            o->front = 0;
-        }
-        o->buf[0].stale = bgi_rect_empty();
     } else {
-        rc = -errno;
+        int flip_err = errno;
+        if (set_crtc(o, bi) == 0) {
+            /* No flips here (or refused once): show it by mode set, draw in place from now on. */
+            bgi_log_debug("drm: page flip failed (%s); drawing into one buffer", strerror(flip_err));
+            o->front = bi;
+        } else {
+            /* Neither flip nor mode set can show the back buffer: typically
+             * no video memory to pin a second one (bochs with 16 MB at
+             * 1680x1050, small-VRAM server chips). The front buffer is on
+             * the screen: free the other and draw in place. */
+            bgi_log_info("drm: %s: cannot show a second buffer at %ux%u (page flip: %s; "
+                         "mode set: %s); drawing into the one on the screen",
+                         o->path, o->mode.hdisplay, o->mode.vdisplay, strerror(flip_err),
+                         strerror(errno));
+        }
+        one_buffer(o);
+        drm_buf *f = &o->buf[0];
+        bgi_rect todo = bgi_convert_with_cursor(&f->cv, page, lut, all, &f->cursor,
+                                                d->cursor_shown, d->cursor_x, d->cursor_y);
+        f->stale = bgi_rect_empty();
+        dirty(o, f, todo);
     }
 out:
     bgi_console_unlock();

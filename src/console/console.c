@@ -16,12 +16,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <termios.h>
 #include <unistd.h>
 
+#include "../bgi/log.h"
 #include "../input/input.h"
 
 #define SIG_RELEASE SIGUSR1
@@ -38,7 +40,7 @@ static struct {
     int vtnum;
     bgi_display *display;
     bgi_console_hooks hooks;
-    int kdmode_saved;
+    int kdmode_restore;       /* what the VT goes back to: as found, unless a dead program's */
     int kbmode_restore;       /* what the keyboard goes back to */
     volatile sig_atomic_t kb_off;
     bool vtmode_saved_ok;
@@ -66,7 +68,7 @@ static void restore_all(void)
             m.mode = VT_AUTO;
         ioctl(con.fd, VT_SETMODE, &m);
     }
-    ioctl(con.fd, KDSETMODE, KD_TEXT);
+    ioctl(con.fd, KDSETMODE, con.kdmode_restore);
     ioctl(con.fd, KDSKBMODE, con.kbmode_restore);
     con.kb_off = 0;
     if (con.termios_saved_ok)
@@ -169,16 +171,43 @@ static int vt_number(int fd)
     return m >= 1 && m <= 63 ? (int)m : 0;
 }
 
-static int find_vt(int *vtnum, char *why, size_t whylen)
+int bgi_console_own_vt(void)
 {
     for (int fd = 0; fd <= 2; fd++) {
         int n = vt_number(fd);
-        if (n) {
-            int dfd = fcntl(fd, F_DUPFD_CLOEXEC, 3);
-            if (dfd >= 0) {
-                *vtnum = n;
-                return dfd;
+        if (n)
+            return n;
+    }
+    return 0;
+}
+
+/* Our own open file description of VT n: its lock must not be shared with
+ * the shell that gave us fd 0 (a dup would be, and outlive us). */
+static int open_vt(int n)
+{
+    char path[32];
+    snprintf(path, sizeof path, "/dev/tty%d", n);
+    int fd = open(path, O_RDWR | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        for (int i = 0; i <= 2 && fd < 0; i++)
+            if (vt_number(i) == n) {
+                snprintf(path, sizeof path, "/proc/self/fd/%d", i);
+                fd = open(path, O_RDWR | O_NOCTTY | O_CLOEXEC);
+                if (fd < 0) /* no /proc, no access by name: share fd i's (no lock then) */
+                    fd = fcntl(i, F_DUPFD_CLOEXEC, 3);
             }
+    }
+    return fd;
+}
+
+static int find_vt(int *vtnum, char *why, size_t whylen)
+{
+    int n = bgi_console_own_vt();
+    if (n) {
+        int fd = open_vt(n);
+        if (fd >= 0) {
+            *vtnum = n;
+            return fd;
         }
     }
     /* Not started from a VT (a service, a job without a terminal): the active one. */
@@ -282,6 +311,17 @@ int bgi_console_open(bgi_display *d, const bgi_console_hooks *hooks, char *why, 
     if (fd < 0)
         return fd;
 
+    /* One graphics program per VT. The lock is an open file description's:
+     * it goes when the holder dies however it dies, so a VT left in graphics
+     * with its lock free is a dead program's state, repaired at our exit. */
+    bool locked = flock(fd, LOCK_EX | LOCK_NB) == 0;
+    if (!locked && errno == EWOULDBLOCK) {
+        snprintf(why, whylen,
+                 "/dev/tty%d: another graphics program is running on this console; "
+                 "end it first (or run this one on another console)", vtnum);
+        close(fd);
+        return -EBUSY;
+    }
     int kdmode = KD_TEXT;
     if (ioctl(fd, KDGETMODE, &kdmode) != 0 || ioctl(fd, KDSETMODE, KD_GRAPHICS) != 0) {
         int e = errno;
@@ -302,7 +342,11 @@ int bgi_console_open(bgi_display *d, const bgi_console_hooks *hooks, char *why, 
     con.vtnum = vtnum;
     con.display = d;
     con.hooks = *hooks;
-    con.kdmode_saved = kdmode;
+    /* KD_GRAPHICS found with the lock free: a program that died in graphics. */
+    con.kdmode_restore = kdmode == KD_GRAPHICS && locked ? KD_TEXT : kdmode;
+    if (kdmode == KD_GRAPHICS && locked)
+        bgi_log_info("console: /dev/tty%d was left in graphics mode by a program that ended; "
+                     "it goes back to text mode when this one ends", vtnum);
 
     int kb = K_UNICODE;
     if (ioctl(fd, KDGKBMODE, &kb) != 0)

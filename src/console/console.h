@@ -8,12 +8,13 @@
  * suspended; when the user comes back the acquire hook takes it again and
  * display->redraw asks for the whole page.
  *
- * Everything is put back (text mode, keyboard mode, VT mode, termios, and the
+ * Everything is put back as it was found (display mode, keyboard mode, VT mode, termios, and the
  * backend's saved video mode through its restore hook) on
  * bgi_console_close, at exit, on SIGINT/SIGTERM/SIGHUP and on fatal signals
  * (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT; re-raised afterwards with their
- * default action). A keyboard found off at start (a crashed predecessor) is
- * restored to K_UNICODE (K_XLATE when the console is not UTF-8).
+ * default action). What a crashed predecessor left (the VT in graphics with
+ * no live owner, the keyboard off or raw) is repaired instead: text mode,
+ * K_UNICODE (K_XLATE when the console is not UTF-8).
  *
  * One console per process. Only real backends (drm, fbdev) open it.
  */
@@ -38,9 +39,13 @@ typedef struct bgi_console_hooks {
  * Takes the VT: the controlling terminal when it is a VT, else the active VT
  * (through /dev/tty0). BGI_CONSOLE=0 skips it (returns -ENOTTY). Returns 0,
  * or a negative errno with one line in why[] (then nothing was changed).
- * The hooks are copied.
+ * The hooks are copied. -EBUSY: another live graphics program holds the VT
+ * (a lock on the VT device taken here and freed when its holder ends,
+ * however it ends); nothing is touched and nothing else may draw there.
  */
 int bgi_console_open(bgi_display *d, const bgi_console_hooks *hooks, char *why, size_t whylen);
+/* The VT the program was started on (fd 0, 1 or 2 is it), else 0. */
+int bgi_console_own_vt(void);
 /* Restores everything and lets the VT go; safe when not open. */
 void bgi_console_close(void);
 /* True between a successful bgi_console_open and bgi_console_close. */

@@ -155,6 +155,10 @@ static int fbdev_open(bgi_display *d, int w, int h, char *why, size_t whylen)
     int crc = bgi_console_open(d, &hooks, cwhy, sizeof cwhy);
     if (crc == 0) {
         f->console = true;
+    } else if (crc == -EBUSY) { /* a live program on this console: never draw over it */
+        snprintf(why, whylen, "%s", cwhy);
+        fbdev_free(f);
+        return crc;
     } else if (d->probing) {
         /* auto: drawing under someone else's screen (X, a remote shell) is wrong. */
         snprintf(why, whylen, "%s (set BGI_BACKEND=fbdev to draw anyway)", cwhy);

@@ -78,10 +78,6 @@ struct bgi_evdev {
     bgi_mouse *mouse;
 };
 
-static void (*quit_hook)(void);
-
-void bgi_input_set_quit_hook(void (*hook)(void)) { quit_hook = hook; }
-
 static uint64_t now_ms(void)
 {
     struct timespec ts;
@@ -236,32 +232,13 @@ static void scan(bgi_evdev *e)
     closedir(d);
 }
 
-/* The chord: restore what we own, then let the console be restored. */
-static void quit_now(void)
-{
-    bgi_log_info("input: quit chord: ending the program");
-    bgi_input_emergency_restore();
-    if (quit_hook) {
-        quit_hook(); /* the display room restores the VT and ends the process */
-        return;
-    }
-    /* SIGTERM's handlers (the console's restore) run on the program's
-     * thread; if nothing has ended us after 2 s, end it here */
-    kill(getpid(), SIGTERM);
-    struct timespec ts = {2, 0};
-    while (nanosleep(&ts, &ts) < 0 && errno == EINTR) {
-    }
-    bgi_console_close();
-    _exit(128 + SIGTERM);
-}
-
 static void key_event(bgi_evdev *e, const struct input_event *ev)
 {
     unsigned char out[2];
     bool quit, leds;
     int n = bgi_kbd_event(&e->kbd, ev->code, ev->value, out, &quit, &leds);
     if (quit)
-        quit_now();
+        bgi_input_quit_now("evdev");
     if (leds)
         set_leds(e);
     if (e->kbd.switch_vt) {
@@ -526,7 +503,6 @@ void bgi_evdev_close(bgi_evdev *e)
 
 #include "evdev.h"
 
-void bgi_input_set_quit_hook(void (*hook)(void)) { (void)hook; }
 bgi_evdev *bgi_evdev_open(bgi_input *in, const bgi_keymap *km, bgi_mouse *mouse) { return NULL; }
 void bgi_evdev_detach(bgi_input *in, bgi_evdev *e) {}
 void bgi_evdev_close(bgi_evdev *e) {}

@@ -52,6 +52,11 @@ void bgi_input_service(bgi_input *in);
  * someone draws it): bgi_input_poll then returns, so the caller presents. */
 bool bgi_input_cursor_unseen(bgi_input *in);
 
+/* The quit chord was pressed (chord: which, for the log): restores the
+ * input state and ends the process (input.h: bgi_input_set_quit_hook).
+ * Called from a reader thread; does not return unless a hook does. */
+void bgi_input_quit_now(const char *chord);
+
 /* The sources (each file keeps its state in s->priv). */
 extern const bgi_input_source_ops bgi_source_script; /* BGI_INPUT */
 extern const bgi_input_source_ops bgi_source_stdin;  /* piped stdin, through stdio */

@@ -10,6 +10,7 @@ lib_sources += files(
   'termesc.c',
   'restore.c',
   'tty_src.c',
+  'quit.c',
   'kbd.c',
   'mouse.c',
   'evdev.c',

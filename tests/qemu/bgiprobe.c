@@ -14,6 +14,7 @@
  *   bgiprobe which                 opens (BGI_BACKEND or auto), prints "@@BACKEND <name>"
  *   bgiprobe state [TTY]           prints "kd=<KDGETMODE> kb=<KDGKBMODE> vt=<VT mode> fg=<active VT>"
  *   bgiprobe kboff [TTY]           sets K_OFF (a crashed predecessor)
+ *   bgiprobe kbmode N              sets tty1's keyboard mode to N (K_XLATE 1, K_UNICODE 3)
  *   bgiprobe crtcwatch FILE        keeps /dev/dri/card0 open, writes the scanned-out fb id to FILE
  * Options before the command: --uid N --gid N (drop privileges first).
  */
@@ -372,6 +373,10 @@ int main(int argc, char **argv)
         return cmd_state(arg);
     if (strcmp(cmd, "kboff") == 0)
         return cmd_kboff(arg);
+    if (strcmp(cmd, "kbmode") == 0 && arg) {
+        int fd = open_tty(NULL);
+        return fd >= 0 && ioctl(fd, KDSKBMODE, atoi(arg)) == 0 ? 0 : 1;
+    }
     fprintf(stderr, "bgiprobe: unknown command %s\n", cmd);
     return 2;
 }

@@ -236,6 +236,88 @@ quit() {
     shot "quit$be-after-loop"
 }
 
+# ttyquit BACKEND: the lab user (in video, not in input: no evdev keyboard,
+# keys come through the terminal) runs a program looping without kbhit on
+# tty1, its controlling terminal; the host presses the terminal's quit chord
+# (run.py), which must end it and give the console back.
+ttyquit() {
+    be=$1
+    c0=$(crtc)
+    chgrp 44 /dev/dri/card0 /dev/fb0 2>/dev/null
+    chmod 660 /dev/dri/card0 /dev/fb0 2>/dev/null
+    chown 1000 /dev/tty1
+    rm -f /tmp/tq.st
+    setsid -c sh -c "BGI_DEBUG=1 BGI_BACKEND=$be labdemo --uid 1000 --gid 44 loop 2>/dev/ttyS0; echo \$? >/tmp/tq.st" \
+        </dev/tty1 >/dev/tty1 2>&1 &
+    tpid=$!
+    wait_file /tmp/tq.st . || { fail "ttyquit-$be-ended" "still running"; pkill -TERM labdemo; wait_file /tmp/tq.st .; }
+    wait $tpid
+    check "ttyquit-$be-status" 143 "$(cat /tmp/tq.st)"
+    check "ttyquit-$be-text" "$TEXT_STATE" "$(bgiprobe state)"
+    if [ "$DRM" = 1 ]; then
+        sleep 0.2
+        check "ttyquit-$be-crtc-restored" "$c0" "$(crtc)"
+    fi
+    chown 0 /dev/tty1
+}
+
+# second FIRST: a barebgi program (backend FIRST) holds tty1; a second one
+# started on tty1 (auto, then each backend by name) must refuse with a clear
+# message and touch nothing: the VT stays in graphics with the keyboard
+# off, the first one's picture stays on the screen; the first then ends as
+# usual and the console is text again.
+second() {
+    be=$1
+    rm -f /tmp/hold.out
+    BGIPROBE_TAG=$be-second BGI_BACKEND=$be bgiprobe hold wait >/tmp/hold.out 2>&1 &
+    pid=$!
+    wait_file /tmp/hold.out '^@@HELD' || fail "second-$be-held" "$(cat /tmp/hold.out)"
+    held=$(bgiprobe state)
+    for how in auto drm fbdev; do
+        rm -f /tmp/second.out
+        if [ $how = auto ]; then envs="-u BGI_BACKEND"; else envs="BGI_BACKEND=$how"; fi
+        # fd 0 on tty1 (not setsid -c: its session leader's exit would hang
+        # up tty1 for the first program too, and its restore would fail)
+        env $envs bgiprobe which </dev/tty1 >/tmp/second.out 2>&1
+        st=$?
+        sed 's/^/  | /' /tmp/second.out
+        check "second-$be-$how-refused" 1 $st
+        grep -qE "another graphics program is running on this console|another program is the DRM master" /tmp/second.out &&
+            pass "second-$be-$how-message" || fail "second-$be-$how-message" "$(cat /tmp/second.out)"
+        check "second-$be-$how-untouched" "$held" "$(bgiprobe state)"
+    done
+    shot "$be-vt-own"
+    kill -TERM $pid
+    wait $pid
+    check "second-$be-first-ended" 143 $?
+    check "second-$be-text" "$TEXT_STATE" "$(bgiprobe state)"
+}
+
+# exact BACKEND: the console put back exactly as found, here with the
+# keyboard in K_XLATE (1), not the K_UNICODE (3) the others start from.
+exact() {
+    be=$1
+    bgiprobe kbmode 1
+    check "exact-$be-before" "kd=0 kb=1 vt=0 fg=1" "$(bgiprobe state)"
+    hold_close $be
+    check "exact-$be-status" 0 $?
+    check "exact-$be-after" "kd=0 kb=1 vt=0 fg=1" "$(bgiprobe state)"
+    bgiprobe kbmode 3
+}
+
+# showmode TAG WANT ENV...: bgiprobe show (drm) with ENV; every step equal to the
+# memory rendering (run.py), the device mode and scale WANT ("1280x960 2"),
+# and with BGI_DEBUG the log lines that say why (kept for the host's log).
+showmode() {
+    tag=$1 want=$2
+    shift 2
+    rm -f /tmp/show.out
+    env BGI_DEBUG=1 BGI_BACKEND=drm BGIPROBE_TAG=$tag "$@" bgiprobe show 2>&1 | tee /tmp/show.out
+    check "showmode-$tag-mode" "$want" "$(sed -n 's/^@@SHOT [^ ]*-fill drm [^ ]* \([0-9x]*\) \([0-9]*\) .*/\1 \2/p' /tmp/show.out)"
+    ! grep -q '^@@FAIL' /tmp/show.out && pass "showmode-$tag-presents" || fail "showmode-$tag-presents" "$(grep '^@@FAIL' /tmp/show.out)"
+    check "showmode-$tag-state" "$TEXT_STATE" "$(bgiprobe state)"
+}
+
 # mouse BACKEND: the PS/2 mouse (psmouse, a module in Debian's kernel, loaded
 # only here so the other tests see no pointer); the host moves it with
 # mouse_move, compares the screendumps with the cursor drawn where it must
@@ -389,7 +471,12 @@ for t in $TESTS; do
         which_test missing fbdev "drm: /dev/dri/card7: No such file or directory" \
             env BGI_DRM_DEVICE=/dev/dri/card7 bgiprobe which ;;
     fallback-nodrm)
-        which_test nodrm fbdev "drm: /dev/dri/card*: no DRM device" bgiprobe which ;;
+        # fbdev opens: the failed drm probe is said only with BGI_DEBUG
+        out=$(bgiprobe which 2>&1)
+        echo "$out" | sed 's/^/  | /'
+        check nodrm-backend "@@BACKEND fbdev" "$(echo "$out" | grep '^@@BACKEND')"
+        check nodrm-quiet "" "$(echo "$out" | grep -v '^@@BACKEND')"
+        which_test nodrm-debug fbdev "drm: /dev/dri/card*: no DRM device" env BGI_DEBUG=1 bgiprobe which ;;
     fallback-unreadable)
         chmod 600 /dev/dri/card0 /dev/fb0
         which_test unreadable memory "drm: /dev/dri/card0: Permission denied (add the user to the video group)" \
@@ -425,6 +512,13 @@ for t in $TESTS; do
     ask-*) ask ${t#ask-} ;;
     crtmode-*) crtmode ${t#crtmode-} ;;
     quit-*) quit ${t#quit-} ;;
+    ttyquit-*) ttyquit ${t#ttyquit-} ;;
+    second-*) second ${t#second-} ;;
+    exact-*) exact ${t#exact-} ;;
+    modes) for f in /sys/class/drm/card0-*/modes; do echo "  $f: $(tr '\n' ' ' <"$f")"; done ;;
+    mode-choice) showmode choice "1280x960 2" ;;
+    mode-asked) showmode asked "1280x800 1" BGI_MODE=1280x800 ;;
+    mode-big-*) showmode big${t#mode-big-} "${t#mode-big-} ${BIGSCALE:-2}" BGI_MODE=${t#mode-big-} ;;
     kiosk) kiosk ;;
     mouse-*) mouse ${t#mouse-} ;;
     hotplug-*) hotplug ${t#hotplug-} ;;

@@ -33,7 +33,7 @@ if not qemu_opt.disabled() and host_machine.cpu_family() == 'x86_64' and host_ma
     dependencies : probe_deps,
     link_args : ['-static'])
   qemu_runner = find_program('run.py')
-  foreach cfg : ['bochs', 'virtio', 'vesa32', 'vesa24', 'vesa16']
+  foreach cfg : ['bochs', 'bochs800', 'virtio', 'vesa32', 'vesa24', 'vesa16']
     test('qemu-' + cfg, qemu_runner,
       args : ['--config', cfg, '--probe', bgiprobe, '--lab', labdemo, '--bgilab', bgilab_static,
               '--guest-script', files('guest.sh'),

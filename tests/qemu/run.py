@@ -51,6 +51,15 @@ CONFIGS = {
               "vt-drm vt-fbdev fallback-missing fallback-unreadable fallback-novt video-user "
               "lab-drm lab-fbdev labrestore-drm ask-drm crtmode-drm quit-drm kiosk labfallback mouse-drm mouse-fbdev "
               "hotplug-drm syndrop-drm"),
+    # 16 MB of video memory (QEMU's default) and a 1280x800 panel: the
+    # preferred mode shows 640x480 at 1x, and the big modes leave no room
+    # for a second buffer beside the console's
+    "bochs800": dict(
+        qemu=["-device", "VGA,id=vga0,xres=1280,yres=800,vgamem_mb=16"], append="",
+        mods=["bochs"], wait=["/dev/dri/card0", "/dev/fb0"], drm=1,
+        # and the console tests of a user not in input, a second program, the exact restore
+        tests="modes mode-choice mode-asked mode-big-1680x1050 mode-big-1600x1200 "
+              "mode-big-1920x1080 ttyquit-drm second-drm second-fbdev exact-drm exact-fbdev"),
     "virtio": dict(
         qemu=["-device", "virtio-gpu-pci"], append="", mods=["virtio_pci", "virtio_gpu"],
         wait=["/dev/dri/card0", "/dev/fb0"], drm=1,
@@ -471,7 +480,9 @@ def main():
     ap.add_argument("--fetch", required=True)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
-    cfg = CONFIGS[args.config]
+    cfg = dict(CONFIGS[args.config])
+    if os.environ.get("BAREBGI_QEMU_TESTS"):  # while working on one test: only these
+        cfg["tests"] = os.environ["BAREBGI_QEMU_TESTS"]
 
     qemu = shutil.which(os.environ.get("BAREBGI_QEMU", "qemu-system-x86_64"))
     if not qemu:
@@ -614,6 +625,8 @@ def main():
                     vm.keys(LAB_KEYS[step][0])
                 elif step == "ask":
                     vm.keys(LEAK)
+                elif step == "loop" and cur_test.startswith("ttyquit-"):
+                    vm.keys(["ctrl-backslash"])  # the terminal's quit chord
                 elif step == "loop":
                     vm.keys(["ctrl-alt-backspace"])
             elif tag == "@@KEY":

@@ -468,8 +468,9 @@ for t in $TESTS; do
     repair-*) repair ${t#repair-} ;;
     vt-*) vtswitch ${t#vt-} ;;
     fallback-missing)
+        # fbdev opens: drm's reason is a debug message
         which_test missing fbdev "drm: /dev/dri/card7: No such file or directory" \
-            env BGI_DRM_DEVICE=/dev/dri/card7 bgiprobe which ;;
+            env BGI_DEBUG=1 BGI_DRM_DEVICE=/dev/dri/card7 bgiprobe which ;;
     fallback-nodrm)
         # fbdev opens: the failed drm probe is said only with BGI_DEBUG
         out=$(bgiprobe which 2>&1)

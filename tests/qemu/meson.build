@@ -38,6 +38,7 @@ if not qemu_opt.disabled() and host_machine.cpu_family() == 'x86_64' and host_ma
       args : ['--config', cfg, '--probe', bgiprobe, '--lab', labdemo, '--bgilab', bgilab_static,
               '--guest-script', files('guest.sh'),
               '--fetch', files('fetch-kernel.sh'), '--out', meson.current_build_dir() / ('out-' + cfg)],
-      suite : 'qemu', timeout : 300)
+      # generous: TCG on a shared, loaded machine runs bochs' 230 checks in 100 s to 500 s
+      suite : 'qemu', timeout : 900)
   endforeach
 endif

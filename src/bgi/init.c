@@ -84,6 +84,13 @@ static void attach_textlayer(struct bgi *g)
     g->textlayer_on = bgi_textlayer_attach_stdio(&g->textlayer) == 0;
 }
 
+/* The term backend's mouse reports, for the input room. */
+static bool display_pointer(void *ctx, int x, int y, bool pixels, int *lx, int *ly)
+{
+    bgi_display *d = ctx;
+    return d->ops && d->ops->pointer && d->ops->pointer(d, x, y, pixels, lx, ly);
+}
+
 static void at_exit(void)
 {
     struct bgi *g = bgi_current();
@@ -115,6 +122,8 @@ static int open_graphics(struct bgi *g, int w, int h, int colors)
     g->realtime = console || (rt && *rt && strcmp(rt, "0") != 0);
     g->idle = false;
     bgi_clock_start(g);
+    if (g->display.ops->pointer)
+        bgi_input_set_terminal(&g->input, display_pointer, &g->display);
     bgi_input_open(&g->input, console);
     bgi_input_set_screen(&g->input, w, h);
     if (!g->fonts)

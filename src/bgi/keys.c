@@ -122,9 +122,11 @@ static int next_key(struct bgi *g, bgi_input *in)
         }
         if (bgi_input_exhausted(in))
             return -1;
-        /* the poll returns early when the mouse cursor moved: show it */
+        /* the poll returns early when the mouse cursor moved: show it; a
+         * frame the display held back is shown after its refresh interval */
         bgi_present(g, true);
-        bgi_input_poll(in, -1);
+        bool held = g->opened && g->display.deferred;
+        bgi_input_poll(in, held ? g->display.ops->refresh_ms : -1);
     }
 }
 

@@ -160,6 +160,14 @@ void bgi_wait_ms(struct bgi *g, unsigned ms)
 {
     bgi_present(g, true);
     if (g->realtime) {
+        /* a frame the display held back (its frame rate) is shown after
+         * its refresh interval, not after the whole wait */
+        unsigned held = (unsigned)(g->display.deferred && g->display.ops ? g->display.ops->refresh_ms : 0);
+        if (held > 0 && held < ms) {
+            sleep_ms(held);
+            ms -= held;
+            bgi_present(g, true);
+        }
         if (ms > 0 && g->display.cursor_shown)
             wait_with_cursor(g, ms);
         else

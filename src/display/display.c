@@ -14,6 +14,9 @@ const bgi_backend_ops *const bgi_backends[] = {
     &bgi_backend_drm,
 #endif
     &bgi_backend_fbdev,
+#if BAREBGI_HAVE_TERM
+    &bgi_backend_term,
+#endif
     &bgi_backend_memory,
     NULL,
 };
@@ -92,8 +95,11 @@ int bgi_display_open(bgi_display *d, const char *name, int w, int h)
     if (strcmp(name, "drm") == 0)
         bgi_log_error("drm: not built in (libdrm was not found at build time); "
                       "use BGI_BACKEND=fbdev or auto");
+    else if (strcmp(name, "term") == 0)
+        bgi_log_error("term: not built in (libchafa was not found at build time); "
+                      "use BGI_BACKEND=memory or auto");
     else
-        bgi_log_error("BGI_BACKEND=%s: unknown backend (use auto, drm, fbdev or memory)", name);
+        bgi_log_error("BGI_BACKEND=%s: unknown backend (use auto, drm, fbdev, term or memory)", name);
     return -EINVAL;
 }
 

@@ -20,7 +20,7 @@
 struct bgi_display;
 
 typedef struct bgi_backend_ops {
-    const char *name; /* "drm", "fbdev", "memory": the BGI_BACKEND values */
+    const char *name; /* "drm", "fbdev", "term", "memory": the BGI_BACKEND values */
     /* Opens the device for a logical screen of w x h cells. Returns 0, or a
      * negative errno with one line in why[] (device, cause, remedy). Must
      * undo its own partial setup on failure. */
@@ -40,6 +40,11 @@ typedef struct bgi_backend_ops {
     int (*resume)(struct bgi_display *d);
     /* Milliseconds between refreshes (for lazy presentation); 0 = not a real display. */
     int refresh_ms;
+    /* A terminal's mouse report (1-based cells, or pixels of the text area
+     * when `pixels`) to the logical pixel under it; false when outside the
+     * picture (clamped to its edge). NULL where the mouse is not reported
+     * through the display (evdev). */
+    bool (*pointer)(struct bgi_display *d, int x, int y, bool pixels, int *lx, int *ly);
 } bgi_backend_ops;
 
 typedef struct bgi_display {
@@ -53,11 +58,18 @@ typedef struct bgi_display {
      * layer presents the whole visual page as soon as it can and clears it.
      * The backend also widens its next present to the whole page itself. */
     volatile bool redraw;
+    /* The backend held a frame back (term: at most one per refresh_ms): a
+     * caller about to wait presents again within refresh_ms. */
+    bool deferred;
     /* Set by bgi_display_open while `auto` tries backends: a real backend
      * then refuses to draw without a VT it can own (e.g. under X or ssh). */
     bool probing;
     /* What the device shows, for messages and tests (0 / NULL on memory):
-     * device size, integer scale, position of logical (0,0), pixel format. */
+     * device size, integer scale, position of logical (0,0), pixel format.
+     * term: dev_w x dev_h is the largest picture the window shows (at scale
+     * 1 in pixel modes, 8x16 pixels per cell in symbols mode), format the
+     * mode ("sixel", "kitty", "iterm", "symbols"), ox/oy in pixels (cells
+     * in symbols mode). */
     int dev_w, dev_h, scale, ox, oy;
     const char *format;
     /* The mouse cursor to show, set by the BGI layer before each present
@@ -68,11 +80,12 @@ typedef struct bgi_display {
     unsigned cursor_serial;
 } bgi_display;
 
-/* NULL-terminated, in the order auto tries them: drm, fbdev, memory. */
+/* NULL-terminated, in the order auto tries them: drm, fbdev, term, memory. */
 extern const bgi_backend_ops *const bgi_backends[];
 extern const bgi_backend_ops bgi_backend_memory;
 extern const bgi_backend_ops bgi_backend_fbdev;
 extern const bgi_backend_ops bgi_backend_drm; /* defined only when built with libdrm */
+extern const bgi_backend_ops bgi_backend_term; /* defined only when built with libchafa */
 
 /*
  * Opens the backend named by `name`; NULL means the environment's

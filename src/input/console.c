@@ -28,9 +28,44 @@ void bgi_input_prepare(bgi_input *in)
         bgi_keymap_load(&p->km);
 }
 
+void bgi_input_set_terminal(bgi_input *in, bgi_pointer_map map, void *ctx)
+{
+    bgi_input_priv *p = bgi_input_priv_of(in);
+    if (p) {
+        p->term_map = map;
+        p->term_ctx = ctx;
+    }
+}
+
+/* An SGR mouse report of the terminal the picture is in. */
+static void term_mouse(void *ctx, int b, int x, int y, bool press)
+{
+    bgi_input_priv *p = ctx;
+    int lx, ly;
+    p->term_map(p->term_ctx, x, y, true, &lx, &ly);
+    bgi_mouse *m = &p->mouse;
+    if (b & 64)
+        return; /* the wheel: WinBGIm has no kind for it */
+    if (lx != bgi_mouse_getx(m) || ly != bgi_mouse_gety(m)) {
+        bgi_mouse_motion_abs(m, 0, lx, 0, m->w - 1);
+        bgi_mouse_motion_abs(m, 1, ly, 0, m->h - 1);
+    }
+    if (b & 32)
+        return; /* motion, with or without a button held */
+    static const int button[3] = {0, 2, 1}; /* SGR left, middle, right -> ours */
+    if ((b & 3) < 3)
+        bgi_mouse_button(m, button[b & 3], press, bgi_input_now_ms());
+}
+
 void bgi_input_open_console(bgi_input *in)
 {
     bgi_input_priv *p = bgi_input_priv_of(in);
+    if (p && p->term_map) {
+        /* the picture is in this terminal: keys and mouse come from it */
+        if (bgi_input_add_source(in, &bgi_source_tty, false) == 0)
+            bgi_tty_src_set_mouse(&in->src[in->nsrc - 1], term_mouse, p);
+        return;
+    }
     if (p) {
         /* with the VT keyboard off, KDGKBENT hides the Unicode entries
          * (umlauts): read the keymap before the display opens where possible */

@@ -15,7 +15,7 @@
 #include "../bgi/log.h"
 #include "input_int.h"
 
-static uint64_t now_ms(void)
+uint64_t bgi_input_now_ms(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -101,7 +101,7 @@ static int pump(bgi_input *in)
 
 bool bgi_input_poll(bgi_input *in, int timeout_ms)
 {
-    uint64_t deadline = timeout_ms > 0 ? now_ms() + (uint64_t)timeout_ms : 0;
+    uint64_t deadline = timeout_ms > 0 ? bgi_input_now_ms() + (uint64_t)timeout_ms : 0;
     for (;;) {
         int hint = pump(in);
         bgi_input_service(in);
@@ -119,7 +119,7 @@ bool bgi_input_poll(bgi_input *in, int timeout_ms)
         }
         int wait = -1;
         if (timeout_ms > 0) {
-            uint64_t t = now_ms();
+            uint64_t t = bgi_input_now_ms();
             if (t >= deadline)
                 return false;
             wait = (int)(deadline - t);
@@ -128,7 +128,9 @@ bool bgi_input_poll(bgi_input *in, int timeout_ms)
             wait = hint;
         if (n == 0 && wait < 0)
             wait = 10; /* sources without descriptors: look again soon */
-        if (poll(fds, (nfds_t)n, wait) < 0 && errno != EINTR)
+        /* a signal (the terminal was resized, our VT came back) may want a
+         * present: the callers present and wait again */
+        if (poll(fds, (nfds_t)n, wait) < 0)
             return false;
     }
 }

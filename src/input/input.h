@@ -100,6 +100,15 @@ void bgi_input_prepare(bgi_input *in);
 
 /* ---- for the display room (src/console/, src/display/) ---- */
 
+/* A terminal's mouse position (1-based cells, or pixels when `pixels`) to
+ * the logical pixel under it (bgi_backend_ops.pointer); false outside. */
+typedef bool (*bgi_pointer_map)(void *ctx, int x, int y, bool pixels, int *lx, int *ly);
+/* Before bgi_input_open: the display is the terminal itself (the term
+ * backend). Keys then come from that terminal only (never evdev: the
+ * keyboard belongs to whatever owns the screen, X or the remote side), and
+ * its SGR mouse reports, through map, move the WinBGIm mouse. */
+void bgi_input_set_terminal(bgi_input *in, bgi_pointer_map map, void *ctx);
+
 /* Replaces what the quit chord (BGI_QUIT_CHORD, default Ctrl+Alt+Backspace)
  * does, from the input thread, after the input room restored its own state;
  * the hook must end the process. Without one: SIGTERM to the process (the

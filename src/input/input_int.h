@@ -6,6 +6,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "input.h"
 #include "keys.h"
@@ -23,8 +24,14 @@ typedef struct bgi_input_priv {
      * and whether anyone asks (the present path of a real display) */
     unsigned cursor_seen;
     bool cursor_watched;
+    /* the display is this terminal (bgi_input_set_terminal) */
+    bgi_pointer_map term_map;
+    void *term_ctx;
 } bgi_input_priv;
 bgi_input_priv *bgi_input_priv_of(bgi_input *in);
+
+/* CLOCK_MONOTONIC in milliseconds. */
+uint64_t bgi_input_now_ms(void);
 
 /* Free slots of q (an extended key needs two). */
 unsigned bgi_keyq_room(const bgi_keyq *q);
@@ -61,6 +68,9 @@ void bgi_input_quit_now(const char *chord);
 extern const bgi_input_source_ops bgi_source_script; /* BGI_INPUT */
 extern const bgi_input_source_ops bgi_source_stdin;  /* piped stdin, through stdio */
 extern const bgi_input_source_ops bgi_source_tty;    /* the controlling terminal, raw */
+/* SGR mouse reports of an open terminal source go to fn (see termesc.h). */
+void bgi_tty_src_set_mouse(bgi_input_source *s, void (*fn)(void *ctx, int b, int x, int y, bool press),
+                           void *ctx);
 
 /* True when a byte of stdin can be read without blocking: stdio's buffer
  * holds one, or fd 0 polls readable (data or EOF). */

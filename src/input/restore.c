@@ -17,7 +17,10 @@ static struct {
     struct termios tty_saved, tty_raw;
     atomic_int grab[MAX_GRABS]; /* fd + 1, 0: free slot */
     atomic_bool installed;
-} R = {.tty_fd = -1};
+    atomic_int out_fd; /* -1: no output sequence to write */
+    char out_seq[256];
+    size_t out_len;
+} R = {.tty_fd = -1, .out_fd = -1};
 
 static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 static struct sigaction old_act[sizeof sigs / sizeof sigs[0]];
@@ -28,6 +31,14 @@ void bgi_input_emergency_restore(void)
     int fd = atomic_load(&R.tty_fd);
     if (fd >= 0)
         tcsetattr(fd, TCSANOW, &R.tty_saved);
+    /* once: a second restore (the console's handler after ours) writes nothing */
+    int ofd = atomic_exchange(&R.out_fd, -1);
+    for (size_t done = 0; ofd >= 0 && done < R.out_len;) {
+        ssize_t n = write(ofd, R.out_seq + done, R.out_len - done);
+        if (n <= 0 && errno != EINTR)
+            break;
+        done += n > 0 ? (size_t)n : 0;
+    }
     for (int i = 0; i < MAX_GRABS; i++) {
         int g = atomic_load(&R.grab[i]);
         if (g > 0)
@@ -104,6 +115,18 @@ void bgi_restore_tty(int fd, const struct termios *saved, const struct termios *
 }
 
 void bgi_restore_tty_done(void) { atomic_store(&R.tty_fd, -1); }
+
+void bgi_restore_tty_output(int fd, const char *seq)
+{
+    install();
+    atomic_store(&R.out_fd, -1);
+    size_t n = strlen(seq);
+    R.out_len = n < sizeof R.out_seq ? n : sizeof R.out_seq - 1;
+    memcpy(R.out_seq, seq, R.out_len);
+    atomic_store(&R.out_fd, fd);
+}
+
+void bgi_restore_tty_output_done(void) { atomic_store(&R.out_fd, -1); }
 
 void bgi_restore_grab(int fd)
 {

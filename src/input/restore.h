@@ -18,6 +18,11 @@
 /* The terminal fd was put in raw mode; saved is its previous state. */
 void bgi_restore_tty(int fd, const struct termios *saved, const struct termios *raw);
 void bgi_restore_tty_done(void); /* restored normally: forget it */
+/* A terminal was put in modes its output undoes (the terminal backend: the
+ * alternate screen, hidden cursor, mouse reporting): seq (at most 255
+ * bytes, copied) is written to fd on every way out. _done: undone normally. */
+void bgi_restore_tty_output(int fd, const char *seq);
+void bgi_restore_tty_output_done(void);
 /* An evdev fd was grabbed (EVIOCGRAB) / released. */
 void bgi_restore_grab(int fd);
 void bgi_restore_grab_done(int fd);

@@ -53,9 +53,10 @@ static void finish(bgi_termesc *e, bgi_keyq *q)
             put_ext(q, BGI_SCAN_F1 + f - 'A');
         return;
     }
-    /* parameters: n ; mod */
+    /* parameters: n ; mod (SGR mouse: < b ; x ; y) */
+    bool sgr = s[1] == '[' && len > 3 && s[2] == '<' && (f == 'M' || f == 'm');
     int p[4] = {0, 0, 0, 0}, np = 0;
-    for (int i = 2; i < len - 1; i++) {
+    for (int i = 2 + sgr; i < len - 1; i++) {
         if (s[i] >= '0' && s[i] <= '9') {
             if (np == 0)
                 np = 1;
@@ -66,6 +67,11 @@ static void finish(bgi_termesc *e, bgi_keyq *q)
         } else {
             return; /* private or intermediate bytes: not a key */
         }
+    }
+    if (sgr) {
+        if (np == 3 && e->mouse)
+            e->mouse(e->mouse_ctx, p[0], p[1], p[2], f == 'M');
+        return;
     }
     int scan = f == '~' ? tilde_scan(p[0]) : final_scan(f, np >= 2 ? p[1] : 0);
     if (scan >= 0)

@@ -21,6 +21,11 @@ typedef struct bgi_termesc {
     unsigned char buf[32];
     int len;
     unsigned utf8, utf8_left; /* a UTF-8 character being collected */
+    /* SGR mouse reports (ESC [ < b ; x ; y M or m, mode 1006) go here when
+     * set (else they are dropped): b the button byte (0 left, 1 middle,
+     * 2 right, +32 motion, +64 wheel, +4/8/16 modifiers), x, y from 1. */
+    void (*mouse)(void *ctx, int b, int x, int y, bool press);
+    void *mouse_ctx;
 } bgi_termesc;
 
 /* Feeds one byte; complete keys go into q. */

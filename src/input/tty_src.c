@@ -196,6 +196,14 @@ static void tty_close(bgi_input_source *s)
     s->priv = NULL;
 }
 
+void bgi_tty_src_set_mouse(bgi_input_source *s, void (*fn)(void *ctx, int b, int x, int y, bool press),
+                           void *ctx)
+{
+    tty_src *p = s->priv;
+    p->esc.mouse = fn;
+    p->esc.mouse_ctx = ctx;
+}
+
 static int tty_fd(bgi_input_source *s) { return ((tty_src *)s->priv)->keys[0]; }
 
 static int tty_read(bgi_input_source *s, bgi_keyq *q)

@@ -322,7 +322,7 @@ static int sim_present(bgi_display *d, const bgi_canvas *page, const uint32_t *l
     sim_time += now() - t;
     return 0;
 }
-static const bgi_backend_ops sim_ops = { "sim", NULL, NULL, sim_present, NULL, NULL, 16 };
+static const bgi_backend_ops sim_ops = { .name = "sim", .present = sim_present, .refresh_ms = 16 };
 
 /* The cost of lazy presentation: a million putpixels with the simulated
  * display against the same loop on the memory backend. */

@@ -14,6 +14,9 @@ if not qemu_opt.disabled() and host_machine.cpu_family() == 'x86_64' and host_ma
   if evdev_dep.found()
     probe_deps += dependency('libevdev', static : true)
   endif
+  if chafa_dep.found()
+    probe_deps += dependency('chafa', static : true)
+  endif
   bgiprobe = executable('bgiprobe', 'bgiprobe.c',
     include_directories : [internal_inc, config_inc, public_inc],
     objects : libbarebgi.get_static_lib().extract_all_objects(recursive : true),

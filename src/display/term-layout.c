@@ -1,0 +1,122 @@
+/* term-layout.c - where the picture goes in a terminal window (term.h). */
+#include <errno.h>
+#include <string.h>
+
+#include "convert.h"
+#include "term.h"
+
+/* chafa's symbols are chosen on 8 x 8 pixels per cell */
+#define SUB 8
+
+static int fit_symbols(int lw, int lh, bgi_term_layout *L, int *need_cols, int *need_rows)
+{
+    /* the cell's aspect: measured, else the usual 1:2 */
+    int cw = L->cell_w > 0 && L->cell_h > 0 ? L->cell_w : 1;
+    int ch = L->cell_w > 0 && L->cell_h > 0 ? L->cell_h : 2;
+    /* widest box of the picture's aspect: nc*cw / (nr*ch) = lw / lh */
+    int nc = L->cols;
+    int nr = (int)(((long long)nc * cw * lh + (long long)lw * ch / 2) / ((long long)lw * ch));
+    if (nr > L->rows) {
+        nr = L->rows;
+        nc = (int)(((long long)nr * ch * lw + (long long)lh * cw / 2) / ((long long)lh * cw));
+        if (nc > L->cols)
+            nc = L->cols;
+    }
+    /* at most 8 pixels across and 16 down per cell: less is not a picture */
+    int mc = (lw + 7) / 8, mr = (lh + 15) / 16;
+    if (nc < mc || nr < mr || nc < 1 || nr < 1) {
+        /* the smallest box of the picture's aspect with both */
+        long long kc = ((long long)mr * ch * lw + (long long)lh * cw - 1) / ((long long)lh * cw);
+        long long kr = ((long long)mc * cw * lh + (long long)lw * ch - 1) / ((long long)lw * ch);
+        *need_cols = (int)(kc > mc ? kc : mc);
+        *need_rows = (int)(kr > mr ? kr : mr);
+        return -ENOSPC;
+    }
+    L->mode = BGI_TERM_SYMBOLS;
+    L->nc = nc;
+    L->nr = nr;
+    L->c0 = (L->cols - nc) / 2;
+    L->r0 = (L->rows - nr) / 2;
+    L->scale = 1;
+    L->px = L->py = 0;
+    L->sub_w = nc * SUB;
+    L->sub_h = nr * SUB;
+    return 0;
+}
+
+int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w, int cell_h,
+                 bgi_term_layout *out, bool *fellback, int *need_cols, int *need_rows)
+{
+    bgi_term_layout L;
+    memset(&L, 0, sizeof L);
+    L.cols = cols;
+    L.rows = rows;
+    L.cell_w = cell_w;
+    L.cell_h = cell_h;
+    *fellback = false;
+    *need_cols = *need_rows = 0;
+    if (lw <= 0 || lh <= 0 || cols <= 0 || rows <= 0)
+        return -EINVAL;
+    if (m != BGI_TERM_SYMBOLS) {
+        int ww = cols * cell_w, wh = (rows - 1) * cell_h;
+        if (cell_w > 0 && cell_h > 0 && ww >= lw && wh >= lh) {
+            int s = bgi_fit_scale(lw, lh, ww, wh);
+            int pw = lw * s, ph = lh * s;
+            int x = (ww - pw) / 2, y = (wh - ph) / 2;
+            L.mode = m;
+            L.scale = s;
+            L.c0 = x / cell_w;
+            L.r0 = y / cell_h;
+            L.px = x - L.c0 * cell_w;
+            L.py = y - L.r0 * cell_h;
+            L.nc = (L.px + pw + cell_w - 1) / cell_w;
+            L.nr = (L.py + ph + cell_h - 1) / cell_h;
+            *out = L;
+            return 0;
+        }
+        *fellback = true;
+    }
+    int rc = fit_symbols(lw, lh, &L, need_cols, need_rows);
+    if (rc == 0)
+        *out = L;
+    return rc;
+}
+
+static int clampi(int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+bool bgi_term_to_logical(const bgi_term_layout *L, int lw, int lh, int x, int y, bool pixels,
+                         int *lx, int *ly)
+{
+    long long fx, fy; /* position inside the picture, in its own units */
+    int rx, ry;
+    if (L->mode == BGI_TERM_SYMBOLS) {
+        /* cells: the centre of the cell, in sub-pixels of the box */
+        long long sx = (long long)(x - 1 - L->c0) * SUB + SUB / 2;
+        long long sy = (long long)(y - 1 - L->r0) * SUB + SUB / 2;
+        if (pixels && L->cell_w > 0 && L->cell_h > 0) {
+            sx = ((long long)x - (long long)L->c0 * L->cell_w) * SUB / L->cell_w;
+            sy = ((long long)y - (long long)L->r0 * L->cell_h) * SUB / L->cell_h;
+        }
+        fx = sx < 0 ? -1 : sx * lw / L->sub_w;
+        fy = sy < 0 ? -1 : sy * lh / L->sub_h;
+    } else {
+        long long dx, dy;
+        if (pixels) {
+            dx = x;
+            dy = y;
+        } else {
+            dx = (long long)(x - 1) * L->cell_w + L->cell_w / 2;
+            dy = (long long)(y - 1) * L->cell_h + L->cell_h / 2;
+        }
+        dx -= (long long)L->c0 * L->cell_w + L->px;
+        dy -= (long long)L->r0 * L->cell_h + L->py;
+        fx = dx < 0 ? -1 : dx / L->scale;
+        fy = dy < 0 ? -1 : dy / L->scale;
+    }
+    rx = fx < 0 ? -1 : fx > lw ? lw : (int)fx;
+    ry = fy < 0 ? -1 : fy > lh ? lh : (int)fy;
+    bool inside = rx >= 0 && ry >= 0 && rx < lw && ry < lh;
+    *lx = clampi(rx, 0, lw - 1);
+    *ly = clampi(ry, 0, lh - 1);
+    return inside;
+}

@@ -1,0 +1,85 @@
+/*
+ * term.h - the terminal backend's parts that are pure (tested without a
+ * terminal): what the terminal answered to our queries, which output mode
+ * to use, and where the picture goes in the window.
+ *
+ * The backend itself (term.c) draws through libchafa: sixel, the kitty
+ * graphics protocol, iTerm2 inline images, or Unicode block symbols.
+ */
+#ifndef BAREBGI_TERM_H
+#define BAREBGI_TERM_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef enum bgi_term_mode {
+    BGI_TERM_SYMBOLS,
+    BGI_TERM_SIXEL,
+    BGI_TERM_KITTY,
+    BGI_TERM_ITERM,
+} bgi_term_mode;
+
+/* "symbols", "sixel", "kitty", "iterm". */
+const char *bgi_term_mode_name(bgi_term_mode m);
+/* BGI_TERM_MODE's values; returns 0 or -EINVAL. */
+int bgi_term_mode_parse(const char *s, bgi_term_mode *m);
+
+/* What the terminal said (0 / false: not answered). */
+typedef struct bgi_term_reply {
+    bool da1;            /* answered Primary Device Attributes (every VT100 does) */
+    bool sixel;          /* DA1 lists attribute 4 */
+    bool kitty;          /* answered the kitty graphics query with OK */
+    int win_w, win_h;    /* XTWINOPS 14t: text area in pixels */
+    int cell_w, cell_h;  /* XTWINOPS 16t: one cell in pixels */
+    int rows, cols;      /* XTWINOPS 18t: text area in cells */
+    int pixel_mouse;     /* DECRQM 1016 (SGR pixel mouse): 1 known, 0 not, -1 unasked */
+} bgi_term_reply;
+
+/* A byte-at-a-time parser of replies (they may come split or mixed with
+ * typed keys, which are skipped). */
+typedef struct bgi_term_parser {
+    int state;
+    unsigned char buf[96];
+    int len;
+    bgi_term_reply r;
+} bgi_term_parser;
+
+void bgi_term_parser_init(bgi_term_parser *p);
+void bgi_term_parser_feed(bgi_term_parser *p, const unsigned char *b, size_t n);
+
+/* The queries, in the order written; DA1 comes last, since every terminal
+ * answers it: its reply means all answers that will come have come. */
+extern const char bgi_term_queries[];
+
+/*
+ * Where the picture of lw x lh logical pixels goes in a window of cols x
+ * rows cells of cell_w x cell_h pixels (pixel modes), or of cells of about
+ * 1:2 (cell_w x cell_h only as an aspect; 0 means 1:2) in symbols mode.
+ */
+typedef struct bgi_term_layout {
+    bgi_term_mode mode;
+    int cols, rows, cell_w, cell_h;
+    int c0, r0, nc, nr; /* the picture's box: first cell (0-based), size in cells */
+    int scale;          /* pixel modes: device pixels per logical pixel */
+    int px, py;         /* pixel modes: the picture's offset inside its box */
+    int sub_w, sub_h;   /* symbols mode: the box in chafa's 8x8 sub-pixels */
+} bgi_term_layout;
+
+/*
+ * Fits lw x lh into the window in mode m. Pixel modes scale by an integer
+ * and keep the bottom row free (an image touching it would scroll the
+ * screen); when not even scale 1 fits, symbols mode is used and *fellback
+ * says so. Symbols mode needs one cell per 8 pixels across and 16 down at
+ * most (a cell is about twice as tall as wide). Returns 0, or -ENOSPC with
+ * the size needed in *need_cols x *need_rows.
+ */
+int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w, int cell_h,
+                 bgi_term_layout *out, bool *fellback, int *need_cols, int *need_rows);
+
+/* The logical pixel under terminal position (x, y): 1-based cells, or
+ * pixels of the text area when pixels is true. False when outside the
+ * picture (the position is then clamped to its edge). */
+bool bgi_term_to_logical(const bgi_term_layout *L, int lw, int lh, int x, int y, bool pixels,
+                         int *lx, int *ly);
+
+#endif

@@ -1,0 +1,11 @@
+# The terminal backend (suite 'term'): pure parts, then real terminals
+# (tmux; xterm under Xvfb), each skipped (77) only when its tool is absent.
+if chafa_dep.found()
+  term_scene = executable('term-scene', 'scene.c', dependencies : barebgi_dep,
+    include_directories : public_inc)
+endif
+if chafa_dep.found()
+  test('term-unit', executable('test-term-unit', 'test-term-unit.c',
+      include_directories : [internal_inc, config_inc], dependencies : barebgi_static_dep),
+    suite : 'term')
+endif

@@ -373,15 +373,18 @@ static void leave_screen(term *t)
 /* The notice shown in the window while it is too small (and nothing else). */
 static void show_too_small(term *t)
 {
-    char msg[200];
-    snprintf(msg, sizeof msg, "barebgi: window %dx%d too small for %dx%d: needs %dx%d",
-             t->L.cols, t->L.rows, t->lw, t->lh, t->need_cols, t->need_rows);
+    char l1[] = "barebgi: the window is too small", l2[120];
+    snprintf(l2, sizeof l2, "%dx%d cells; %dx%d needs %dx%d", t->L.cols, t->L.rows, t->lw, t->lh,
+             t->need_cols, t->need_rows);
     GString *out = g_string_new("\033[0m\033[40m\033[2J");
-    int len = (int)strlen(msg);
-    if (len > t->L.cols)
-        len = t->L.cols > 0 ? t->L.cols : 0;
-    emit_pos(t, out, t->L.cols > len ? (t->L.cols - len) / 2 : 0, t->L.rows / 2);
-    g_string_append_len(out, msg, len);
+    const char *lines[2] = { l1, l2 };
+    for (int i = 0; i < 2; i++) {
+        int len = (int)strlen(lines[i]);
+        if (len > t->L.cols)
+            len = t->L.cols > 0 ? t->L.cols : 0;
+        emit_pos(t, out, (t->L.cols - len) / 2, t->L.rows / 2 - 1 + i);
+        g_string_append_len(out, lines[i], len);
+    }
     write_all(t->fd, out->str, out->len);
     g_string_free(out, TRUE);
 }
@@ -416,11 +419,7 @@ static int choose_mode(term *t, const bgi_term_reply *r, db_says db, char *why, 
 {
     const char *env = getenv("BGI_TERM_MODE");
     if (env && *env) {
-        if (bgi_term_mode_parse(env, &t->want) != 0) {
-            snprintf(why, whylen, "BGI_TERM_MODE=%s: unknown (use sixel, kitty, iterm or symbols)",
-                     env);
-            return -EINVAL;
-        }
+        bgi_term_mode_parse(env, &t->want); /* checked at open */
         snprintf(how, howlen, "BGI_TERM_MODE=%s", env);
         return 0;
     }
@@ -446,11 +445,23 @@ static int choose_mode(term *t, const bgi_term_reply *r, db_says db, char *why, 
     return 0;
 }
 
+/* Symbols' colours. chafa's database is generous (it gives plain "xterm"
+ * 24-bit colour), so 24 bits only when the terminal says so (COLORTERM, a
+ * -direct TERM) or chafa recognised the terminal itself by its own variable;
+ * else 256 for a TERM that says 256, else 16. */
 static ChafaCanvasMode colour_mode(ChafaTermInfo *ti)
 {
-    if (chafa_term_info_have_seq(ti, CHAFA_TERM_SEQ_SET_COLOR_FGBG_DIRECT))
+    const char *ct = getenv("COLORTERM"), *tn = getenv("TERM");
+    static const char *const own[] = { "KITTY_WINDOW_ID", "VTE_VERSION", "WEZTERM_EXECUTABLE",
+                                       "KONSOLE_VERSION", "WT_SESSION", "TERM_PROGRAM" };
+    bool known = false;
+    for (unsigned i = 0; i < sizeof own / sizeof own[0]; i++)
+        known |= getenv(own[i]) != NULL;
+    if ((ct && (strcmp(ct, "truecolor") == 0 || strcmp(ct, "24bit") == 0)) ||
+        (tn && strstr(tn, "-direct")) ||
+        (known && chafa_term_info_have_seq(ti, CHAFA_TERM_SEQ_SET_COLOR_FGBG_DIRECT)))
         return CHAFA_CANVAS_MODE_TRUECOLOR;
-    if (chafa_term_info_have_seq(ti, CHAFA_TERM_SEQ_SET_COLOR_FGBG_256))
+    if (tn && strstr(tn, "256"))
         return CHAFA_CANVAS_MODE_INDEXED_240; /* 240: leaves the 16 the user may have changed */
     return CHAFA_CANVAS_MODE_INDEXED_16;
 }
@@ -472,6 +483,12 @@ static int term_open(bgi_display *d, int w, int h, char *why, size_t whylen)
         snprintf(why, whylen, "TERM=%s: this terminal cannot place text or pictures",
                  tn && *tn ? tn : "(unset)");
         return -ENOTTY;
+    }
+    const char *tm = getenv("BGI_TERM_MODE");
+    bgi_term_mode m;
+    if (tm && *tm && bgi_term_mode_parse(tm, &m) != 0) {
+        snprintf(why, whylen, "BGI_TERM_MODE=%s: unknown (use sixel, kitty, iterm or symbols)", tm);
+        return -EINVAL;
     }
     term *t = calloc(1, sizeof *t);
     if (!t) {

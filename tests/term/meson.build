@@ -9,3 +9,8 @@ if chafa_dep.found()
       include_directories : [internal_inc, config_inc], dependencies : barebgi_static_dep),
     suite : 'term')
 endif
+python3 = find_program('python3', required : false)
+if chafa_dep.found() and python3.found()
+  test('term-pty', python3, args : [files('ptyterm.py'), term_scene], suite : 'term',
+    timeout : 240)
+endif

@@ -1,0 +1,307 @@
+#!/usr/bin/env python3
+"""The terminal backend on a pseudo-terminal that plays a terminal: it answers
+the backend's queries like xterm with sixel, like a plain VT220, or not at all,
+types keys and mouse reports, resizes the window, and reads every byte the
+program writes. Covers what a real terminal cannot be made to do on demand:
+no answer, TERM=dumb, a pipe, a window too small, SIGTERM, SIGWINCH, the
+frame rate.
+
+usage: ptyterm.py SCENE   (the term-scene program)
+Waits on the scene's log file and on output markers with generous timeouts;
+never on a fixed sleep for a result.
+"""
+import fcntl
+import os
+import re
+import select
+import signal
+import struct
+import subprocess
+import sys
+import tempfile
+import termios
+import time
+
+SCENE = sys.argv[1]
+XTERM = b"\033[4;585;720t\033[6;13;6t\033[8;45;120t\033[?63;1;2;4;6;9;15;22c"
+VT220 = b"\033[?62;1;2;6;9;15;22c"
+ENTER = b"\033[?1049h"
+LEAVE = b"\033[?25h\033[?1049l"
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what, flush=True)
+    else:
+        print("ok:", what, flush=True)
+
+
+class Term:
+    def __init__(self, env, args=(), answer=XTERM, size=(45, 120, 720, 585), stdout_pipe=False,
+                 delay_answer=0.0):
+        self.tmp = tempfile.mkdtemp(prefix="ptyterm")
+        self.log = os.path.join(self.tmp, "log")
+        self.errpath = os.path.join(self.tmp, "err")
+        self.master, self.slave = os.openpty()
+        self.resize(*size)
+        self.saved = termios.tcgetattr(self.slave)
+        e = dict(os.environ)
+        for k in ("BGI_BACKEND", "BGI_TERM_MODE", "COLORTERM", "TMUX", "TERM_PROGRAM", "KITTY_WINDOW_ID",
+                  "BGI_INPUT", "BGI_SNAPSHOT", "DISPLAY", "WAYLAND_DISPLAY", "VTE_VERSION"):
+            e.pop(k, None)
+        e.update(TERM="xterm", TERMTEST_LOG=self.log, BGI_CONSOLE="0")
+        e.update(env)
+        slave = self.slave
+
+        def ctty():
+            os.setsid()
+            fcntl.ioctl(slave, termios.TIOCSCTTY, 0)
+
+        self.err = open(self.errpath, "w")
+        self.out = b""
+        self.answer = answer
+        self.delay_answer = delay_answer
+        self.answered = False
+        self.t0 = time.time()
+        self.p = subprocess.Popen([SCENE] + list(args), stdin=slave,
+                                  stdout=subprocess.PIPE if stdout_pipe else slave, stderr=self.err,
+                                  env=e, preexec_fn=ctty, close_fds=True)
+
+    def resize(self, rows, cols, xpix=0, ypix=0):
+        fcntl.ioctl(self.master, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, xpix, ypix))
+
+    def pump(self, t=0.05):
+        r, _, _ = select.select([self.master], [], [], t)
+        if r:
+            try:
+                d = os.read(self.master, 1 << 16)
+            except OSError:
+                d = b""
+            self.out += d
+        if not self.answered and b"\033[c" in self.out:
+            self.answered = True
+            if self.answer:
+                if self.delay_answer:
+                    time.sleep(self.delay_answer)
+                os.write(self.master, self.answer)
+
+    def lines(self):
+        try:
+            with open(self.log) as f:
+                return f.read().split("\n")
+        except FileNotFoundError:
+            return []
+
+    def wait(self, pred, timeout=20):
+        end = time.time() + timeout
+        while time.time() < end:
+            self.pump()
+            if pred():
+                return True
+            if self.p.poll() is not None:
+                self.pump(0.2)
+                return pred()
+        return False
+
+    def wait_log(self, text, timeout=20):
+        return self.wait(lambda: any(l.startswith(text) for l in self.lines()), timeout)
+
+    def type(self, b):
+        os.write(self.master, b)
+
+    def finish(self, timeout=20):
+        end = time.time() + timeout
+        while self.p.poll() is None and time.time() < end:
+            self.pump()
+        if self.p.poll() is None:
+            self.p.kill()
+        self.p.wait()
+        for _ in range(5):
+            self.pump(0.05)
+        self.err.close()
+        with open(self.errpath) as f:
+            self.stderr = f.read()
+        return self.p.returncode
+
+    def restored(self):
+        now = termios.tcgetattr(self.slave)
+        return now[3] & (termios.ICANON | termios.ECHO) == self.saved[3] & (termios.ICANON | termios.ECHO) \
+            and now[0] == self.saved[0]
+
+
+def after(out, marker):
+    i = out.rfind(marker)
+    return out[i + len(marker):] if i >= 0 else None
+
+
+# 1. sixel terminal: one frame for a program that draws once, keys, mouse, restore at exit
+t = Term({"BGI_BACKEND": "term"})
+check(t.wait_log("ready"), "sixel: the scene starts")
+check(t.answered, "sixel: the backend asked the terminal")
+t.wait(lambda: t.out.count(b"\033P") >= 1, 5)
+check(t.out.count(b"\033P") == 1, "sixel: a program that draws once costs one frame (%d)" % t.out.count(b"\033P"))
+check(ENTER in t.out and b"\033[?1003h\033[?1006h" in t.out, "sixel: alternate screen, mouse reporting on")
+t.type(b"\033[A\033OP\033[15~x")
+check(t.wait_log("key 120"), "sixel: keys reach getch")
+keys = [l for l in t.lines() if l.startswith("key")]
+check(keys == ["key 0 0", "key 72 0", "key 0 0", "key 59 0", "key 0 0", "key 63 0", "key 120 0"],
+      "sixel: Borland codes for Up, F1, F5, x: %s" % keys)
+# xterm 120x45 cells of 6x13: the picture at pixel 40,46; cell 47,10 has its centre at 279,123
+t.type(b"\033[<0;47;10M\033[<0;47;10m")
+check(t.wait_log("click"), "sixel: a mouse click arrives")
+check("click 239 77" in t.lines(), "sixel: the click at the canvas pixel under the cell: %s" %
+      [l for l in t.lines() if l.startswith("click")])
+t.type(b"q")
+rc = t.finish()
+check(rc == 0 and "closed 0 0" in t.lines(), "sixel: the program ends normally (%s)" % rc)
+check(t.out.endswith(LEAVE), "sixel: the terminal's modes are undone last: %r" % t.out[-60:])
+check(b"\033[?1003l" in after(t.out, b"\033\\") and b"\033[?1006l" in after(t.out, b"\033\\"),
+      "sixel: mouse reporting off at exit")
+check(t.restored(), "sixel: line editing and echo back at exit")
+check("sixel mode" in t.stderr and "xterm" in t.stderr, "sixel: the notice says which: %r" % t.stderr)
+
+# 2. SIGTERM: restored, then the default action
+t = Term({"BGI_BACKEND": "term"})
+check(t.wait_log("ready"), "sigterm: the scene starts")
+t.wait(lambda: b"\033\\" in t.out, 5)
+t.p.send_signal(signal.SIGTERM)
+rc = t.finish()
+check(rc == -signal.SIGTERM, "sigterm: ended by the signal (%s)" % rc)
+check(t.out.endswith(LEAVE) and b"\033[?1006l" in t.out, "sigterm: modes undone: %r" % t.out[-60:])
+check(t.restored(), "sigterm: line editing and echo back")
+
+# a crash (SIGSEGV) and SIGHUP (the SSH connection dropped): restored too
+for how, sig in (("crash", signal.SIGSEGV), ("hangup", signal.SIGHUP)):
+    t = Term({"BGI_BACKEND": "term"})
+    check(t.wait_log("ready"), "%s: the scene starts" % how)
+    t.wait(lambda: b"\033\\" in t.out, 5)
+    if sig == signal.SIGSEGV:
+        t.type(b"c")
+    else:
+        t.p.send_signal(sig)
+    rc = t.finish()
+    check(rc == -sig, "%s: ended by the signal (%s)" % (how, rc))
+    check(t.out.endswith(LEAVE) and b"\033[?1003l" in t.out, "%s: modes undone" % how)
+    check(t.restored(), "%s: line editing and echo back" % how)
+
+# 3. a terminal that answers nothing: symbols mode after the short timeout, no hang
+t = Term({"BGI_BACKEND": "term"}, answer=None, size=(60, 160, 0, 0))
+start = time.time()
+check(t.wait_log("ready", 10), "silent: the scene starts")
+check(time.time() - start < 8, "silent: no hang (%.1f s)" % (time.time() - start))
+t.type(b"q")
+t.finish()
+check("no answer to the terminal queries" in t.stderr and "symbols mode" in t.stderr,
+      "silent: the notice says why: %r" % t.stderr)
+check(b"\033P" not in t.out and "\u2580".encode() in t.out or b"\033[48;" in t.out or b"\033[4" in t.out,
+      "silent: drawn in symbols")
+check(t.out.endswith(LEAVE) and t.restored(), "silent: restored")
+
+# 4. a plain VT220: no sixel in DA1, 256 colours by TERM: symbols in 256 colours
+t = Term({"BGI_BACKEND": "term", "TERM": "xterm-256color"}, answer=VT220, size=(60, 160, 0, 0))
+check(t.wait_log("ready"), "vt220: the scene starts")
+t.type(b"q")
+t.finish()
+check("symbols mode (256 colours" in t.stderr, "vt220: symbols, 256 colours: %r" % t.stderr)
+check(re.search(rb"\033\[[34]8;5;\d+", t.out) is not None and b"38;2;" not in t.out,
+      "vt220: 256-colour sequences only")
+t = Term({"BGI_BACKEND": "term", "TERM": "xterm-256color", "COLORTERM": "truecolor"}, answer=VT220,
+         size=(60, 160, 0, 0))
+check(t.wait_log("ready"), "truecolour: the scene starts")
+t.type(b"q")
+t.finish()
+check("24-bit colour" in t.stderr and b"\033[48;2;0;0;170m" in t.out, "truecolour: blue is 0,0,170")
+t = Term({"BGI_BACKEND": "term", "TERM": "vt100"}, answer=VT220, size=(60, 160, 0, 0))
+check(t.wait_log("ready"), "16 colours: the scene starts")
+t.type(b"q")
+t.finish()
+check("16 colours" in t.stderr and b"38;5;" not in t.out and b"38;2;" not in t.out,
+      "vt100: 16 colours: %r" % t.stderr)
+
+# 5. BGI_TERM_MODE overrides what the terminal said; a wrong value is refused and said
+t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "symbols"}, size=(60, 160, 720, 585))
+check(t.wait_log("ready"), "override: the scene starts")
+t.type(b"q")
+t.finish()
+check(b"\033P" not in t.out and "symbols mode" in t.stderr and "BGI_TERM_MODE=symbols" in t.stderr,
+      "override: symbols in a sixel terminal")
+t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "sixels-please"})
+t.finish()
+check("initgraph-failed -2 0" in t.lines() and "BGI_TERM_MODE=sixels-please: unknown" in t.stderr,
+      "override: a wrong BGI_TERM_MODE is an error: %r" % t.stderr)
+check(ENTER not in t.out, "override: nothing drawn")
+
+# 6. TERM=dumb: auto goes on to memory, saying why; explicit term fails
+t = Term({"TERM": "dumb", "BGI_SIZE": "64x48"})
+t.finish(60)
+check("term: TERM=dumb" in t.stderr, "dumb: the notice: %r" % t.stderr)
+check("ready 64 48" in t.lines(), "dumb: the program runs on the memory backend")
+check(b"\033" not in t.out, "dumb: no escape sequence written: %r" % t.out[:80])
+t = Term({"TERM": "dumb", "BGI_BACKEND": "term"})
+t.finish()
+check("initgraph-failed -2 0" in t.lines() and b"\033" not in t.out, "dumb: explicit term fails cleanly")
+
+# 7. output to a pipe: memory backend, nothing written to the pipe
+t = Term({"BGI_SIZE": "64x48"}, stdout_pipe=True)
+piped = t.p.stdout.read()
+t.finish(60)
+check("term: standard output is not a terminal" in t.stderr, "pipe: the notice: %r" % t.stderr)
+check("ready 64 48" in t.lines() and b"\033" not in piped and b"\033" not in t.out,
+      "pipe: memory backend, no escapes anywhere")
+
+# 8. a window too small: said at open (auto: memory); shrinking while running shows a notice
+t = Term({"BGI_BACKEND": "term"}, size=(12, 40, 240, 156))
+t.finish()
+check("too small for 640x480: it needs 87x30" in t.stderr, "small: the notice: %r" % t.stderr)
+check(ENTER not in t.out and "initgraph-failed -2 0" in t.lines(), "small: nothing drawn")
+t = Term({"BGI_BACKEND": "term"}, answer=VT220, size=(60, 160, 0, 0))
+check(t.wait_log("ready"), "shrink: the scene starts")
+n = len(t.out)
+t.resize(20, 50)
+check(t.wait(lambda: b"50x20 cells; 640x480 needs 80x30" in t.out[n:]),
+      "shrink: the notice in the window")
+n = len(t.out)
+t.resize(60, 200)
+# bigger again: the picture, 160 cells wide from column 21
+check(t.wait(lambda: b"\033[1;21H" in t.out[n:] and b"\033[60;21H" in t.out[n:]),
+      "grow: the picture again, centred")
+t.type(b"q")
+t.finish()
+check(t.out.endswith(LEAVE), "shrink: restored")
+
+# 9. restorecrtmode: the normal screen with the program's text; setgraphmode: back
+t = Term({"BGI_BACKEND": "term"}, answer=VT220, size=(60, 160, 0, 0))
+check(t.wait_log("ready"), "crt: the scene starts")
+n = len(t.out)
+t.type(b"r")
+check(t.wait(lambda: b"TEXTMODE" in t.out[n:]), "crt: printf shows in text mode")
+seg = t.out[n:]
+check(seg.find(b"\033[?1049l") >= 0 and seg.find(b"\033[?1049l") < seg.find(b"TEXTMODE"),
+      "crt: the normal screen before the text")
+n = len(t.out)
+t.type(b"g")
+check(t.wait(lambda: ENTER in t.out[n:] and b"\033[1;1H" in t.out[n:]), "crt: graphics again, redrawn")
+n = len(t.out)
+t.type(b"p")
+check(t.wait_log("key 112"), "textlayer: the key")
+check(t.wait(lambda: b"\033[1;1H" in t.out[n:]), "textlayer: printf drew on the picture")
+check(b"hello" not in t.out[n:], "textlayer: not as terminal text")
+t.type(b"q")
+t.finish()
+
+# 10. animation: at most ~30 frames a second, each only the damaged band
+t = Term({"BGI_BACKEND": "term"}, args=["400"])
+check(t.wait_log("ready", 30), "anim: the animation plays")
+elapsed = time.time() - t.t0
+t.type(b"q")
+t.finish()
+dcs = [m.start() for m in re.finditer(rb"\033P", t.out)]
+sizes = [t.out.find(b"\033\\", s) - s for s in dcs]
+check(2 <= len(dcs) <= elapsed / 0.033 + 3, "anim: %d frames in %.2f s" % (len(dcs), elapsed))
+check(len(sizes) >= 2 and max(sizes[1:]) * 10 < sizes[0],
+      "anim: frames after the first are bands (%s of %d bytes)" % (sizes[1:4], sizes[0] if sizes else 0))
+
+print("%d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)

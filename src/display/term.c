@@ -478,6 +478,12 @@ static int term_open(bgi_display *d, int w, int h, char *why, size_t whylen)
         snprintf(why, whylen, "standard output is not a terminal (a pipe or a file)");
         return -ENOTTY;
     }
+    if (d->probing && is_linux_vt(1)) {
+        /* the console's own backends (drm, fbdev) draw there; they failed */
+        snprintf(why, whylen, "standard output is a Linux console, left to drm and fbdev "
+                              "(BGI_BACKEND=term draws there in text cells)");
+        return -ENOTTY;
+    }
     const char *tn = getenv("TERM");
     if (!tn || !*tn || strcmp(tn, "dumb") == 0) {
         snprintf(why, whylen, "TERM=%s: this terminal cannot place text or pictures",

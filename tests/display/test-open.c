@@ -62,6 +62,7 @@ int main(void)
 
     reset_log();
     setenv("BGI_BACKEND", "auto", 1);
+    setenv("TERM", "dumb", 1); /* run from a terminal, the term backend would draw in it */
     CHECK(bgi_display_open(&d, NULL, 640, 480) == 0 && d.ops == &bgi_backend_memory,
           "auto falls back to memory");
     int real = 0;
@@ -75,6 +76,11 @@ int main(void)
     if (real > (BAREBGI_HAVE_DRM ? 1 : 0))
         CHECK(strstr(logbuf, "fbdev: /nonexistent/fb0: No such file or directory"),
               "fbdev reason: %s", logbuf);
+#if BAREBGI_HAVE_TERM
+    CHECK(strstr(logbuf, "term: standard output is not a terminal") ||
+              strstr(logbuf, "term: TERM=dumb: this terminal cannot place"),
+          "term reason: %s", logbuf);
+#endif
     bgi_display_close(&d);
 
     /* Forced real backends fail with their reason and no fallback. */
@@ -94,12 +100,15 @@ int main(void)
     CHECK(strstr(logbuf, "drm: /dev/null: no dumb buffers"), "%s", logbuf);
 #endif
 
-    /* The order auto tries: drm (when built), fbdev, memory, then NULL. */
+    /* The order auto tries: drm (when built), fbdev, term (when built), memory, then NULL. */
     int i = 0;
 #if BAREBGI_HAVE_DRM
     CHECK(strcmp(bgi_backends[i++]->name, "drm") == 0, "drm first");
 #endif
     CHECK(bgi_backends[i] && strcmp(bgi_backends[i++]->name, "fbdev") == 0, "then fbdev");
+#if BAREBGI_HAVE_TERM
+    CHECK(bgi_backends[i] && strcmp(bgi_backends[i++]->name, "term") == 0, "then term");
+#endif
     CHECK(bgi_backends[i] == &bgi_backend_memory && bgi_backends[i + 1] == NULL, "memory last");
     return check_result("test-open");
 }

@@ -14,3 +14,7 @@ if chafa_dep.found() and python3.found()
   test('term-pty', python3, args : [files('ptyterm.py'), term_scene], suite : 'term',
     timeout : 240)
 endif
+if chafa_dep.found() and python3.found()
+  test('term-tmux', python3, args : [files('tmuxterm.py'), term_scene], suite : 'term',
+    timeout : 240)
+endif

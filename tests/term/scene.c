@@ -12,6 +12,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 static FILE *logf_;
 
@@ -58,6 +59,7 @@ int main(int argc, char **argv)
         bar(40, 400, 71, 431);
         delay(1);
     }
+    note("pid", (int)getpid(), 0);
     note("ready", getmaxx() + 1, getmaxy() + 1);
     for (;;) {
         while (!kbhit()) {

@@ -1,0 +1,201 @@
+#!/usr/bin/env python3
+"""Symbols mode in a real tmux: the fixed scene's cells (block characters and
+their colours, from capture-pane -e) against what the canvas holds, resizing
+(resize-window) re-centres the picture, shrinking shows the notice, and after
+'q' and after SIGTERM the pane is back to normal (no alternate screen, cursor
+visible, no mouse reporting) and a command typed afterwards runs.
+
+usage: tmuxterm.py SCENE     exit 77 when tmux is not installed
+"""
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+if not shutil.which("tmux"):
+    print("tmux not installed: skipped")
+    sys.exit(77)
+SCENE = sys.argv[1]
+TMP = tempfile.mkdtemp(prefix="tmuxterm")
+SOCK = None
+LOG = os.path.join(TMP, "log")
+failures = []
+
+EGA = [(0, 0, 0), (0, 0, 170), (0, 170, 0), (0, 170, 170), (170, 0, 0), (170, 0, 170), (170, 85, 0),
+       (170, 170, 170), (85, 85, 85), (85, 85, 255), (85, 255, 85), (85, 255, 255), (255, 85, 85),
+       (255, 85, 255), (255, 255, 85), (255, 255, 255)]
+
+
+def check(cond, what):
+    print(("ok: " if cond else "FAIL: ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def tmux(*args, check_rc=True):
+    r = subprocess.run(["tmux", "-L", SOCK, "-f", "/dev/null"] + list(args), capture_output=True,
+                       text=True)
+    if check_rc and r.returncode != 0:
+        raise RuntimeError("tmux %s: %s" % (args, r.stderr))
+    return r.stdout
+
+
+def log_lines():
+    try:
+        with open(LOG) as f:
+            return f.read().split("\n")
+    except FileNotFoundError:
+        return []
+
+
+def wait(pred, timeout=30):
+    end = time.time() + timeout
+    while time.time() < end:
+        if pred():
+            return True
+        time.sleep(0.05)
+    return pred()
+
+
+def cells():
+    """capture-pane -e as rows of (char, shown fg, shown bg); None is the default colour."""
+    text = tmux("capture-pane", "-e", "-N", "-p", "-t", "s")
+    grid = []
+    for line in text.split("\n"):
+        fg = bg = None
+        rev = False
+        row = []
+        i = 0
+        while i < len(line):
+            m = re.match(r"\033\[([0-9;]*)m", line[i:])
+            if m:
+                ps = [int(x) if x else 0 for x in m.group(1).split(";")]
+                j = 0
+                while j < len(ps):
+                    p = ps[j]
+                    if p == 0:
+                        fg = bg = None
+                        rev = False
+                    elif p == 7:
+                        rev = True
+                    elif p == 27:
+                        rev = False
+                    elif p in (38, 48) and j + 1 < len(ps) and ps[j + 1] == 2:
+                        c = tuple(ps[j + 2:j + 5])
+                        if p == 38:
+                            fg = c
+                        else:
+                            bg = c
+                        j += 4
+                    elif p in (38, 48) and j + 1 < len(ps) and ps[j + 1] == 5:
+                        j += 2
+                    elif p == 39:
+                        fg = None
+                    elif p == 49:
+                        bg = None
+                    j += 1
+                i += m.end()
+                continue
+            ch = line[i]
+            row.append((ch, bg if rev else fg, fg if rev else bg))
+            i += 1
+        grid.append(row)
+    return grid
+
+
+def shown(cell):
+    """The colour a uniform cell shows: a space shows its background, a full block its ink."""
+    ch, fg, bg = cell
+    return bg if ch == " " else fg if ch == "\u2588" else ("mixed", ch)
+
+
+def start(cols, rows, env=""):
+    global SOCK
+    SOCK = "barebgi-test-%d-%d" % (os.getpid(), cols * 1000 + len(failures) + int(time.time() * 1000) % 100000)
+    cmd = ("env TERMTEST_LOG=%s BGI_BACKEND=term COLORTERM=truecolor %s %s 2>%s/err; "
+           "echo EXITED $?; exec sh" % (LOG, env, SCENE, TMP))
+    if os.path.exists(LOG):
+        os.unlink(LOG)
+    tmux("new-session", "-d", "-s", "s", "-x", str(cols), "-y", str(rows), cmd)
+    tmux("set-option", "-t", "s", "window-size", "manual")
+    return wait(lambda: any(l.startswith("ready") for l in log_lines()), 30)
+
+
+def picture_ok(c0, what):
+    """The scene's cells with the picture's box at column c0 of a 4x8-pixel-per-cell layout."""
+    def got():
+        g = cells()
+        return g if len(g) >= 60 and all(len(r) >= c0 + 160 for r in g[:60]) else None
+    g = None
+    if wait(lambda: got() is not None and shown(got()[5][c0 + 155]) == EGA[15], 20):
+        g = got()
+    check(g is not None, "%s: the pane holds the picture" % what)
+    if g is None:
+        return
+    bad = [(r, c, shown(g[r][c0 + c]), EGA[c // 10]) for r in range(15) for c in range(160)
+           if shown(g[r][c0 + c]) != EGA[c // 10] and not (c // 10 == 0 and shown(g[r][c0 + c]) is None)]
+    check(not bad, "%s: 16 colour bars, each cell its exact colour (%d wrong, e.g. %s)" %
+          (what, len(bad), bad[:3]))
+    inside = [shown(g[r][c0 + c]) for r in range(21, 33) for c in range(100, 140)]
+    check(all(x == EGA[2] for x in inside), "%s: the green bar's cells are green" % what)
+    # row 20: pixels 160..163 black, 164..167 green: a half block
+    half = [g[20][c0 + c] for c in range(101, 139)]
+    okhalf = all((h[0] == "\u2584" and h[1] == EGA[2] and h[2] in (EGA[0], None)) or
+                 (h[0] == "\u2580" and h[2] == EGA[2] and h[1] in (EGA[0], None)) for h in half)
+    check(okhalf, "%s: the bar's top edge is a half block, green below: %r" % (what, half[:2]))
+    # the white frame's left side: x = 8 is the first pixel of column 2
+    frame = [g[r][c0 + 2] for r in range(19, 58)]
+    check(all(f[1] == EGA[15] and f[0] != " " for f in frame), "%s: the frame's left side: %r" %
+          (what, frame[:2]))
+    disc = [shown(g[r][c0 + c]) for r in range(33, 42) for c in range(30, 50)]
+    check(all(x == EGA[4] for x in disc), "%s: inside the red disc" % what)
+    if c0 > 0:
+        check(all(g[r][c] == (" ", None, None) for r in range(60) for c in range(c0)),
+              "%s: nothing left of the picture" % what)
+
+
+def pane(fmt):
+    return tmux("display-message", "-p", "-t", "s", fmt).strip()
+
+
+def usable(what):
+    check(wait(lambda: "EXITED" in tmux("capture-pane", "-p", "-t", "s")), "%s: the program ended" % what)
+    check(pane("#{alternate_on}") == "0", "%s: normal screen" % what)
+    check(pane("#{cursor_flag}") == "1", "%s: cursor visible" % what)
+    check(pane("#{mouse_any_flag}#{mouse_button_flag}#{mouse_standard_flag}#{mouse_sgr_flag}") == "0000",
+          "%s: no mouse reporting left" % what)
+    tmux("send-keys", "-t", "s", "echo typed-$((6*7))", "Enter")
+    check(wait(lambda: "typed-42" in tmux("capture-pane", "-p", "-t", "s")),
+          "%s: a command typed afterwards runs" % what)
+
+
+try:
+    check(start(160, 60), "160x60: the scene starts")
+    picture_ok(0, "160x60")
+    tmux("resize-window", "-t", "s", "-x", "200", "-y", "60")
+    picture_ok(20, "resized to 200x60")
+    tmux("resize-window", "-t", "s", "-x", "50", "-y", "20")
+    check(wait(lambda: "50x20 cells; 640x480 needs 80x30" in tmux("capture-pane", "-p", "-t", "s")),
+          "resized to 50x20: the notice")
+    tmux("resize-window", "-t", "s", "-x", "160", "-y", "60")
+    picture_ok(0, "back to 160x60")
+    tmux("send-keys", "-t", "s", "Up", "F1", "q")
+    check(wait(lambda: "closed 0 0" in log_lines()), "keys: q ends the program")
+    keys = [l for l in log_lines() if l.startswith("key")]
+    check(keys == ["key 0 0", "key 72 0", "key 0 0", "key 59 0", "key 113 0"], "keys: %s" % keys)
+    usable("after q")
+    tmux("kill-server", check_rc=False)
+
+    check(start(160, 60), "sigterm: the scene starts")
+    pid = int([l for l in log_lines() if l.startswith("pid")][0].split()[1])
+    os.kill(pid, signal.SIGTERM)
+    usable("after SIGTERM")
+finally:
+    tmux("kill-server", check_rc=False)
+
+print("%d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)

@@ -77,7 +77,8 @@ static void show(struct bgi *g, bool whole)
     }
     if (whole)
         bgi_canvas_damage_all(page);
-    if (bgi_rect_is_empty(page->dirty) && !moved)
+    /* a frame the display held back is owed even without new damage */
+    if (bgi_rect_is_empty(page->dirty) && !moved && !d->deferred)
         return;
     bgi_rect r = page->dirty;
     page->dirty = bgi_rect_empty();

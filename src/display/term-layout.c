@@ -58,7 +58,9 @@ int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w
     if (lw <= 0 || lh <= 0 || cols <= 0 || rows <= 0)
         return -EINVAL;
     if (m != BGI_TERM_SYMBOLS) {
-        int ww = cols * cell_w, wh = (rows - 1) * cell_h;
+        /* sixel images are sent in rows of 6 pixels: up to 5 more below the
+         * picture, which must stay above the free bottom row too */
+        int ww = cols * cell_w, wh = (rows - 1) * cell_h - 5;
         if (cell_w > 0 && cell_h > 0 && ww >= lw && wh >= lh) {
             int s = bgi_fit_scale(lw, lh, ww, wh);
             int pw = lw * s, ph = lh * s;

@@ -17,6 +17,8 @@ const char bgi_term_queries[] =
     "\033[16t"                                  /* cell size in pixels */
     "\033[18t"                                  /* text area in cells */
     "\033[?1016$p"                              /* is the SGR pixel mouse mode known? */
+    "\033[?1;3;256S"  /* XTSMGRAPHICS: 256 sixel colour registers (a VT340 has 16); the
+                          reply must come now, while echo is off, not on the screen */
     "\033[c";                                   /* DA1: the fence */
 
 static const char *const names[] = { "symbols", "sixel", "kitty", "iterm" };

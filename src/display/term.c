@@ -194,7 +194,8 @@ static int make_layout(term *t, bgi_display *d, int cols, int rows, int cw, int 
         s = (bgi_surface){ t->frame, t->frame_pitch, t->lw, t->lh, BGI_PIX_BGR888 };
     } else {
         t->frame_pitch = (size_t)L->nc * (size_t)L->cell_w * 3;
-        t->frame = calloc((size_t)L->nr * (size_t)L->cell_h, t->frame_pitch);
+        /* + 6 rows: a sixel band is read up to the next multiple of 6 */
+        t->frame = calloc((size_t)L->nr * (size_t)L->cell_h + 6, t->frame_pitch);
         s = (bgi_surface){ t->frame ? t->frame + (size_t)L->py * t->frame_pitch + (size_t)L->px * 3
                                     : NULL,
                            t->frame_pitch, t->lw * L->scale, t->lh * L->scale, BGI_PIX_BGR888 };
@@ -224,7 +225,7 @@ static int make_layout(term *t, bgi_display *d, int cols, int rows, int cw, int 
 
 /* ---- chafa ---- */
 
-static ChafaCanvas *new_canvas(term *t, int cols, int rows)
+static ChafaCanvas *new_canvas(term *t, int cols, int rows, int cell_h)
 {
     ChafaCanvasConfig *cfg = chafa_canvas_config_new();
     chafa_canvas_config_set_geometry(cfg, cols, rows);
@@ -248,7 +249,7 @@ static ChafaCanvas *new_canvas(term *t, int cols, int rows)
         chafa_canvas_config_set_dither_mode(cfg, CHAFA_DITHER_MODE_NONE);
         chafa_canvas_config_set_preprocessing_enabled(cfg, FALSE);
     } else {
-        chafa_canvas_config_set_cell_geometry(cfg, t->L.cell_w, t->L.cell_h);
+        chafa_canvas_config_set_cell_geometry(cfg, t->L.cell_w, cell_h);
         chafa_canvas_config_set_canvas_mode(cfg, CHAFA_CANVAS_MODE_TRUECOLOR);
         chafa_canvas_config_set_dither_mode(cfg, CHAFA_DITHER_MODE_NONE);
     }
@@ -313,7 +314,19 @@ static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb)
 {
     const bgi_term_layout *L = &t->L;
     int nc = cb - ca + 1, nr = rb - ra + 1;
-    ChafaCanvas *c = new_canvas(t, nc, nr);
+    /* chafa sizes a sixel image in whole rows of 6 pixels (scaling what it
+     * is given to that): give it rows of 6, the band's picture rows rounded
+     * up (what lies below is the frame's own content, or black) */
+    int c_h = nr, c_cell_h = L->cell_h;
+    if (L->mode == BGI_TERM_SIXEL) {
+        int top = ra * L->cell_h, end = (rb + 1) * L->cell_h;
+        int pic_end = L->py + t->lh * L->scale;
+        if (end > pic_end)
+            end = pic_end;
+        c_cell_h = 6;
+        c_h = (end - top + 5) / 6;
+    }
+    ChafaCanvas *c = new_canvas(t, nc, c_h, c_cell_h);
     if (!c)
         return;
     if (L->mode == BGI_TERM_SYMBOLS) {
@@ -336,7 +349,7 @@ static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb)
     } else {
         const uint8_t *px = t->frame + (size_t)ra * (size_t)L->cell_h * t->frame_pitch +
                             (size_t)ca * (size_t)L->cell_w * 3;
-        chafa_canvas_draw_all_pixels(c, CHAFA_PIXEL_RGB8, px, nc * L->cell_w, nr * L->cell_h,
+        chafa_canvas_draw_all_pixels(c, CHAFA_PIXEL_RGB8, px, nc * L->cell_w, c_h * c_cell_h,
                                      (int)t->frame_pitch);
         emit_pos(t, out, L->c0 + ca, L->r0 + ra);
         if (L->mode == BGI_TERM_KITTY) /* the picture before goes (its memory too) */
@@ -357,10 +370,6 @@ static void enter_screen(term *t)
     put(t, "\033[?1049h\033[?25l\033[?7l\033[0m\033[40m\033[2J\033[?1003h\033[?1006h");
     if (t->pixel_mouse)
         put(t, "\033[?1016h");
-    /* chafa's sixel palette has up to 256 colours; a VT340 starts with 16
-     * registers (XTSMGRAPHICS: ask for 256; terminals that cannot ignore it) */
-    if (t->L.mode == BGI_TERM_SIXEL)
-        put(t, "\033[?1;3;256S");
     bgi_restore_tty_output(t->fd, t->leave);
 }
 

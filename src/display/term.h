@@ -68,7 +68,7 @@ typedef struct bgi_term_layout {
 /*
  * Fits lw x lh into the window in mode m. Pixel modes scale by an integer
  * and keep the bottom row free (an image touching it would scroll the
- * screen); when not even scale 1 fits, symbols mode is used and *fellback
+ * screen), and 5 pixels above it (a sixel image is sent in rows of 6); when not even scale 1 fits, symbols mode is used and *fellback
  * says so. Symbols mode needs one cell per 8 pixels across and 16 down at
  * most (a cell is about twice as tall as wide). Returns 0, or -ENOSPC with
  * the size needed in *need_cols x *need_rows.

@@ -18,3 +18,7 @@ if chafa_dep.found() and python3.found()
   test('term-tmux', python3, args : [files('tmuxterm.py'), term_scene], suite : 'term',
     timeout : 240)
 endif
+if chafa_dep.found() and python3.found()
+  test('term-xterm', python3, args : [files('xtermterm.py'), term_scene], suite : 'term',
+    timeout : 300)
+endif

@@ -148,10 +148,10 @@ check(t.wait_log("key 120"), "sixel: keys reach getch")
 keys = [l for l in t.lines() if l.startswith("key")]
 check(keys == ["key 0 0", "key 72 0", "key 0 0", "key 59 0", "key 0 0", "key 63 0", "key 120 0"],
       "sixel: Borland codes for Up, F1, F5, x: %s" % keys)
-# xterm 120x45 cells of 6x13: the picture at pixel 40,46; cell 47,10 has its centre at 279,123
+# xterm 120x45 cells of 6x13: the picture at pixel 40,43; cell 47,10 has its centre at 279,123
 t.type(b"\033[<0;47;10M\033[<0;47;10m")
 check(t.wait_log("click"), "sixel: a mouse click arrives")
-check("click 239 77" in t.lines(), "sixel: the click at the canvas pixel under the cell: %s" %
+check("click 239 80" in t.lines(), "sixel: the click at the canvas pixel under the cell: %s" %
       [l for l in t.lines() if l.startswith("click")])
 t.type(b"q")
 rc = t.finish()

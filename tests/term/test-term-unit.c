@@ -83,11 +83,11 @@ static void test_layout(void)
     bgi_term_layout L;
     bool fell;
     int nc, nr;
-    /* xterm 120x45 of 6x13: 720x572 usable (bottom row kept free): scale 1, centred */
+    /* xterm 120x45 of 6x13: 720x567 usable (bottom row and 5 pixels above it kept free): scale 1, centred */
     CHECK(bgi_term_fit(BGI_TERM_SIXEL, 640, 480, 120, 45, 6, 13, &L, &fell, &nc, &nr) == 0, "fit");
     CHECK(L.mode == BGI_TERM_SIXEL && !fell && L.scale == 1, "mode %d scale %d", L.mode, L.scale);
     int x = L.c0 * 6 + L.px, y = L.r0 * 13 + L.py;
-    CHECK(x == 40 && y == 46, "picture at %d,%d", x, y);
+    CHECK(x == 40 && y == 43, "picture at %d,%d", x, y); /* (585 - 13 - 5 - 480) / 2 */
     CHECK(L.px < 6 && L.py < 13 && (L.px + 640 + 5) / 6 == L.nc && (L.py + 480 + 12) / 13 == L.nr,
           "box %dx%d off %d,%d", L.nc, L.nr, L.px, L.py);
     CHECK((L.r0 + L.nr) <= 44, "bottom row free: rows %d..%d", L.r0, L.r0 + L.nr - 1);
@@ -128,16 +128,16 @@ static void test_pointer(void)
     CHECK(bgi_term_to_logical(&L, 640, 480, 160, 60, false, &lx, &ly) && lx == 638 && ly == 476,
           "last cell -> %d,%d", lx, ly);
     bgi_term_fit(BGI_TERM_SIXEL, 640, 480, 120, 45, 6, 13, &L, &fell, &nc, &nr);
-    CHECK(bgi_term_to_logical(&L, 640, 480, 40, 46, true, &lx, &ly) && lx == 0 && ly == 0,
-          "pixel 40,46 -> %d,%d", lx, ly);
-    CHECK(bgi_term_to_logical(&L, 640, 480, 679, 525, true, &lx, &ly) && lx == 639 && ly == 479,
-          "pixel 679,525 -> %d,%d", lx, ly);
+    CHECK(bgi_term_to_logical(&L, 640, 480, 40, 43, true, &lx, &ly) && lx == 0 && ly == 0,
+          "pixel 40,43 -> %d,%d", lx, ly);
+    CHECK(bgi_term_to_logical(&L, 640, 480, 679, 522, true, &lx, &ly) && lx == 639 && ly == 479,
+          "pixel 679,522 -> %d,%d", lx, ly);
     CHECK(!bgi_term_to_logical(&L, 640, 480, 1, 1, false, &lx, &ly) && lx == 0 && ly == 0,
           "outside, clamped: %d,%d", lx, ly);
     CHECK(!bgi_term_to_logical(&L, 640, 480, 120, 45, false, &lx, &ly) && lx == 639 && ly == 479,
           "outside bottom right, clamped: %d,%d", lx, ly);
-    /* cell (8,5): pixels 42..47 x 52..64, centre 45,58 -> logical 5,12 */
-    CHECK(bgi_term_to_logical(&L, 640, 480, 8, 5, false, &lx, &ly) && lx == 5 && ly == 12,
+    /* cell (8,5): pixels 42..47 x 52..64, centre 45,58 -> logical 5,15 */
+    CHECK(bgi_term_to_logical(&L, 640, 480, 8, 5, false, &lx, &ly) && lx == 5 && ly == 15,
           "cell 8,5 -> %d,%d", lx, ly);
 }
 

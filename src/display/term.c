@@ -59,6 +59,7 @@ typedef struct term {
     int need_cols, need_rows;
     bgi_rect pending; /* held back by the frame rate */
     uint64_t last_us;
+    uint64_t frame_us; /* at least this long between frames (BGI_TERM_FPS) */
     bool shown_once;
     char leave[200];
     struct sigaction old_winch;
@@ -512,6 +513,17 @@ static int term_open(bgi_display *d, int w, int h, char *why, size_t whylen)
     }
     t->lw = w;
     t->lh = h;
+    /* BGI_TERM_FPS: fewer frames for a slow link; 0: every present (benchmarks) */
+    t->frame_us = (uint64_t)d->ops->refresh_ms * 1000u;
+    const char *fps = getenv("BGI_TERM_FPS");
+    if (fps && *fps) {
+        char *end;
+        long v = strtol(fps, &end, 10);
+        if (*end || v < 0 || v > 1000)
+            bgi_log_error("term: BGI_TERM_FPS=%s: not 0..1000; at most 30 frames a second", fps);
+        else
+            t->frame_us = v ? 1000000u / (uint64_t)v : 0;
+    }
     char *name = ttyname(1);
     t->fd = name ? open(name, O_RDWR | O_NOCTTY | O_CLOEXEC) : -1;
     if (t->fd < 0)
@@ -630,7 +642,7 @@ static int term_present(bgi_display *d, const bgi_canvas *page, const uint32_t *
         return 0;
     /* at most one frame per refresh_ms: sooner ones wait for the next present */
     uint64_t now = mono_us();
-    if (t->shown_once && now - t->last_us < (uint64_t)d->ops->refresh_ms * 1000u) {
+    if (t->shown_once && now - t->last_us < t->frame_us) {
         t->pending = r;
         d->deferred = true;
         return 0;

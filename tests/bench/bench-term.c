@@ -1,0 +1,231 @@
+/*
+ * bench-term.c - the terminal backend's present, measured (never asserted):
+ * a fixed 640x480 16-colour scene sent whole in sixel, kitty and symbols
+ * mode (frames/s, bytes/frame), an animation frame whose damage is one
+ * 32x32 square, and libchafa's own `chafa` command on the same frame. The
+ * backend opens a pseudo-terminal of 120x45 cells of 6x13 pixels (160x60
+ * for symbols), then writes into a pipe that a thread drains and counts.
+ *
+ * Usage: bench-term [scale]   (scale < 1 runs shorter: 0.01 is a smoke test)
+ */
+#include <fcntl.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "barebgi.h"
+#include "graphics.h"
+#include "bgi/ctx.h"
+#include "bgi/internal.h"
+#include "display/display.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static atomic_llong drained;
+static int master = -1, pipe_rd = -1, pipe_wr = -1;
+
+/* Counts and drops what the backend writes (a pipe: a pty's throughput
+ * would be measured instead of the encoding). */
+static void *drain(void *arg)
+{
+    int fd = *(int *)arg;
+    char buf[1 << 16];
+    for (;;) {
+        ssize_t n = read(fd, buf, sizeof buf);
+        if (n <= 0)
+            return NULL;
+        atomic_fetch_add(&drained, (long long)n);
+    }
+}
+
+/* Waits until the drain thread has read everything written so far. */
+static long long settle(void)
+{
+    long long last = -1, cur;
+    while ((cur = atomic_load(&drained)) != last) {
+        last = cur;
+        usleep(20000);
+    }
+    return cur;
+}
+
+static uint32_t lcg = 12345;
+static int rnd(int n)
+{
+    lcg = lcg * 1664525u + 1013904223u;
+    return (int)((lcg >> 8) % (uint32_t)n);
+}
+
+static void scene(void)
+{
+    cleardevice();
+    for (int i = 0; i < 40; i++) {
+        setfillstyle(SOLID_FILL, 1 + rnd(15));
+        int x = rnd(600), y = rnd(440), w = 10 + rnd(120), h = 10 + rnd(90);
+        bar(x, y, x + w, y + h);
+    }
+    for (int i = 0; i < 60; i++) {
+        setcolor(1 + rnd(15));
+        int x0 = rnd(640), y0 = rnd(480), x1 = rnd(640), y1 = rnd(480);
+        line(x0, y0, x1, y1);
+        int cx = rnd(640), cy = rnd(480), r = 5 + rnd(80);
+        circle(cx, cy, r);
+    }
+    setcolor(WHITE);
+    outtextxy(20, 460, "barebgi terminal bench");
+}
+
+static int scale_n(double scale, int n) { return (int)(n * scale) + 1; }
+
+static void bench_mode(const char *mode, int cols, int rows, double scale)
+{
+    struct winsize ws = { (unsigned short)rows, (unsigned short)cols, (unsigned short)(cols * 6),
+                          (unsigned short)(rows * 13) };
+    int slave = open(ptsname(master), O_RDWR | O_NOCTTY);
+    ioctl(slave, TIOCSWINSZ, &ws);
+    setenv("BGI_TERM_MODE", mode, 1);
+    setenv("BGI_TERM_FPS", "0", 1);
+    setenv("TERM", "xterm-256color", 1);
+    setenv("COLORTERM", "truecolor", 1);
+    int saved = dup(1);
+    dup2(slave, 1);
+    bgi_display d;
+    int rc = bgi_display_open(&d, "term", 640, 480);
+    dup2(saved, 1);
+    close(saved);
+    close(slave);
+    if (rc != 0) {
+        printf("term %-8s could not open (%d)\n", mode, rc);
+        return;
+    }
+    /* the backend's own descriptor of the terminal (opened by name): into the pipe */
+    char want[256], got[256], link[64];
+    snprintf(want, sizeof want, "%s", ptsname(master));
+    for (int fd = 3; fd < 256; fd++) {
+        snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
+        ssize_t k = readlink(link, got, sizeof got - 1);
+        if (k > 0 && (got[k] = 0, strcmp(got, want) == 0))
+            dup2(pipe_wr, fd);
+    }
+    struct bgi *g = bgi_current();
+    const uint32_t *lut = bgi_palette_lut(g);
+    bgi_canvas *page = &g->pages[g->visual];
+    bgi_rect all = { 0, 0, 639, 479 };
+    d.ops->present(&d, page, lut, all, true); /* the first frame also clears */
+    int n = scale_n(scale, 40);
+    double best = 1e9;
+    long long bytes = 0;
+    for (int rep = 0; rep < 3; rep++) {
+        long long b0 = settle();
+        double t = now();
+        for (int i = 0; i < n; i++)
+            d.ops->present(&d, page, lut, all, true);
+        double dt = now() - t;
+        bytes = (settle() - b0) / n;
+        best = dt / n < best ? dt / n : best;
+    }
+    printf("term %-8s full frame   %8.1f frames/s  %8.2f ms  %9lld bytes/frame\n", mode, 1 / best,
+           best * 1e3, bytes);
+    /* an animation frame: one 32x32 square changes */
+    n = scale_n(scale, 200);
+    best = 1e9;
+    for (int rep = 0; rep < 3; rep++) {
+        long long b0 = settle();
+        double t = now();
+        for (int i = 0; i < n; i++) {
+            setfillstyle(SOLID_FILL, i & 1 ? LIGHTBLUE : MAGENTA);
+            bar(300, 200, 331, 231);
+            bgi_rect r = { 300, 200, 331, 231 };
+            page->dirty = bgi_rect_empty();
+            d.ops->present(&d, page, lut, r, false);
+        }
+        double dt = now() - t;
+        bytes = (settle() - b0) / n;
+        best = dt / n < best ? dt / n : best;
+    }
+    printf("term %-8s 32x32 damage %8.1f frames/s  %8.2f ms  %9lld bytes/frame\n", mode, 1 / best,
+           best * 1e3, bytes);
+    bgi_display_close(&d);
+}
+
+/* libchafa's command on the same frame (a PNG), output to a file. */
+static void bench_chafa(const char *format, const char *size, const char *png, double scale)
+{
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "chafa -f %s --size %s --dither none %s > /tmp/bench-term-chafa.out "
+             "2>/dev/null", format, size, png);
+    if (system("command -v chafa >/dev/null 2>&1") != 0) {
+        printf("chafa %-7s not installed\n", format);
+        return;
+    }
+    int n = scale_n(scale, 10);
+    double best = 1e9;
+    for (int rep = 0; rep < 3; rep++) {
+        double t = now();
+        for (int i = 0; i < n; i++)
+            if (system(cmd) != 0)
+                return;
+        double dt = (now() - t) / n;
+        best = dt < best ? dt : best;
+    }
+    FILE *f = fopen("/tmp/bench-term-chafa.out", "rb");
+    long bytes = 0;
+    if (f) {
+        fseek(f, 0, SEEK_END);
+        bytes = ftell(f);
+        fclose(f);
+    }
+    printf("chafa %-7s command    %8.1f frames/s  %8.2f ms  %9ld bytes/frame (process, PNG load)\n",
+           format, 1 / best, best * 1e3, bytes);
+}
+
+int main(int argc, char **argv)
+{
+    double scale = argc > 1 ? atof(argv[1]) : 1.0;
+    if (scale <= 0)
+        scale = 1.0;
+    setenv("BGI_BACKEND", "memory", 1);
+    const char *png = "/tmp/bench-term-frame.png";
+    setenv("BGI_SNAPSHOT", png, 1);
+    int gd = VGA, gm = VGAHI;
+    initgraph(&gd, &gm, "");
+    scene();
+    struct bgi *g = bgi_current();
+    bgi_snapshot_ctx(g, png);
+    master = posix_openpt(O_RDWR | O_NOCTTY);
+    if (master < 0 || grantpt(master) < 0 || unlockpt(master) < 0) {
+        printf("no pseudo-terminals: skipped\n");
+        return 0;
+    }
+    int fds[2];
+    if (pipe(fds) != 0)
+        return 1;
+    pipe_rd = fds[0];
+    pipe_wr = fds[1];
+    fcntl(pipe_wr, F_SETPIPE_SZ, 1 << 20);
+    pthread_t th[2];
+    pthread_create(&th[0], NULL, drain, &master);
+    pthread_create(&th[1], NULL, drain, &pipe_rd);
+    printf("640x480 16-colour scene; pty of 120x45 cells of 6x13 pixels (symbols: 160x60 cells)\n");
+    bench_mode("sixel", 120, 45, scale);
+    bench_mode("kitty", 120, 45, scale);
+    bench_mode("symbols", 160, 60, scale);
+    bench_chafa("sixels", "108x37", png, scale);
+    bench_chafa("kitty", "108x37", png, scale);
+    bench_chafa("symbols", "160x60", png, scale);
+    unsetenv("BGI_SNAPSHOT");
+    closegraph();
+    return 0;
+}

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/ioctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <termios.h>
 #include <time.h>
@@ -31,6 +32,22 @@ static double now(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+/* CPU time of the process (chafa encodes on worker threads; the drain threads
+ * cost little): the encoding's cost, whatever else the machine runs */
+static double cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static double children_cpu(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_CHILDREN, &ru);
+    return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
 }
 
 static atomic_llong drained;
@@ -125,25 +142,26 @@ static void bench_mode(const char *mode, int cols, int rows, double scale)
     bgi_rect all = { 0, 0, 639, 479 };
     d.ops->present(&d, page, lut, all, true); /* the first frame also clears */
     int n = scale_n(scale, 40);
-    double best = 1e9;
+    double best = 1e9, bestc = 1e9;
     long long bytes = 0;
     for (int rep = 0; rep < 3; rep++) {
         long long b0 = settle();
-        double t = now();
+        double t = now(), c = cpu();
         for (int i = 0; i < n; i++)
             d.ops->present(&d, page, lut, all, true);
-        double dt = now() - t;
+        double dt = now() - t, dc = cpu() - c;
         bytes = (settle() - b0) / n;
         best = dt / n < best ? dt / n : best;
+        bestc = dc / n < bestc ? dc / n : bestc;
     }
-    printf("term %-8s full frame   %8.1f frames/s  %8.2f ms  %9lld bytes/frame\n", mode, 1 / best,
-           best * 1e3, bytes);
+    printf("term %-8s full frame   %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9lld bytes/frame\n",
+           mode, 1 / best, best * 1e3, bestc * 1e3, bytes);
     /* an animation frame: one 32x32 square changes */
     n = scale_n(scale, 200);
-    best = 1e9;
+    best = bestc = 1e9;
     for (int rep = 0; rep < 3; rep++) {
         long long b0 = settle();
-        double t = now();
+        double t = now(), c = cpu();
         for (int i = 0; i < n; i++) {
             setfillstyle(SOLID_FILL, i & 1 ? LIGHTBLUE : MAGENTA);
             bar(300, 200, 331, 231);
@@ -151,12 +169,13 @@ static void bench_mode(const char *mode, int cols, int rows, double scale)
             page->dirty = bgi_rect_empty();
             d.ops->present(&d, page, lut, r, false);
         }
-        double dt = now() - t;
+        double dt = now() - t, dc = cpu() - c;
         bytes = (settle() - b0) / n;
         best = dt / n < best ? dt / n : best;
+        bestc = dc / n < bestc ? dc / n : bestc;
     }
-    printf("term %-8s 32x32 damage %8.1f frames/s  %8.2f ms  %9lld bytes/frame\n", mode, 1 / best,
-           best * 1e3, bytes);
+    printf("term %-8s 32x32 damage %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9lld bytes/frame\n",
+           mode, 1 / best, best * 1e3, bestc * 1e3, bytes);
     bgi_display_close(&d);
 }
 
@@ -171,14 +190,15 @@ static void bench_chafa(const char *format, const char *size, const char *png, d
         return;
     }
     int n = scale_n(scale, 10);
-    double best = 1e9;
+    double best = 1e9, bestc = 1e9;
     for (int rep = 0; rep < 3; rep++) {
-        double t = now();
+        double t = now(), c = children_cpu();
         for (int i = 0; i < n; i++)
             if (system(cmd) != 0)
                 return;
-        double dt = (now() - t) / n;
+        double dt = (now() - t) / n, dc = (children_cpu() - c) / n;
         best = dt < best ? dt : best;
+        bestc = dc < bestc ? dc : bestc;
     }
     FILE *f = fopen("/tmp/bench-term-chafa.out", "rb");
     long bytes = 0;
@@ -187,8 +207,8 @@ static void bench_chafa(const char *format, const char *size, const char *png, d
         bytes = ftell(f);
         fclose(f);
     }
-    printf("chafa %-7s command    %8.1f frames/s  %8.2f ms  %9ld bytes/frame (process, PNG load)\n",
-           format, 1 / best, best * 1e3, bytes);
+    printf("chafa %-7s command    %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9ld bytes/frame "
+           "(a process, PNG load)\n", format, 1 / best, best * 1e3, bestc * 1e3, bytes);
 }
 
 int main(int argc, char **argv)

@@ -15,6 +15,10 @@ fuzz_target_deps = {
   'check-stdin' : [declare_dependency(link_with : liblab,
                                       include_directories : [lab_inc, include_directories('../../src/app')])],
 }
+# the terminal backend's reply parser (built with libchafa only)
+if chafa_dep.found()
+  fuzz_targets += {'termreply' : files('fuzz_termreply.c')}
+endif
 # seeds outside the repo (read only), e.g. the installed fonts
 fuzz_seed_dirs = {'jhf' : [get_option('hershey_dir')]}
 

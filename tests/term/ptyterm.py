@@ -182,7 +182,9 @@ for how, sig in (("crash", signal.SIGSEGV), ("hangup", signal.SIGHUP)):
     else:
         t.p.send_signal(sig)
     rc = t.finish()
-    check(rc == -sig, "%s: ended by the signal (%s)" % (how, rc))
+    # under ASan its own SEGV handler (chained after ours) reports and exits 1
+    asan = sig == signal.SIGSEGV and rc == 1 and "AddressSanitizer" in t.stderr
+    check(rc == -sig or asan, "%s: ended by the signal (%s)" % (how, rc))
     check(t.out.endswith(LEAVE) and b"\033[?1003l" in t.out, "%s: modes undone" % how)
     check(t.restored(), "%s: line editing and echo back" % how)
 

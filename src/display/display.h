@@ -67,7 +67,7 @@ typedef struct bgi_display {
     /* What the device shows, for messages and tests (0 / NULL on memory):
      * device size, integer scale, position of logical (0,0), pixel format.
      * term: dev_w x dev_h is the largest picture the window shows (at scale
-     * 1 in pixel modes, 8x16 pixels per cell in symbols mode), format the
+     * 1 in pixel modes, at most 8x16 pixels per cell in symbols mode), the
      * mode ("sixel", "kitty", "iterm", "symbols"), ox/oy in pixels (cells
      * in symbols mode). */
     int dev_w, dev_h, scale, ox, oy;

@@ -122,3 +122,32 @@ bool bgi_term_to_logical(const bgi_term_layout *L, int lw, int lh, int x, int y,
     *ly = clampi(ry, 0, lh - 1);
     return inside;
 }
+
+void bgi_term_capacity(bgi_term_mode m, int cols, int rows, int cell_w, int cell_h, int *w, int *h)
+{
+    bgi_term_layout L;
+    bool fell;
+    int nc, nr;
+    if (m != BGI_TERM_SYMBOLS && cell_w > 0 && cell_h > 0) {
+        *w = cols * cell_w;
+        *h = (rows - 1) * cell_h - 5;
+        if (*w >= 16 && *h >= 16)
+            return;
+    }
+    /* symbols: 8 pixels a column, as tall as the cells' aspect allows, at
+     * most 16 a row; shrunk until the fit agrees (rounding) */
+    int cw = cell_w > 0 && cell_h > 0 ? cell_w : 1, ch = cell_w > 0 && cell_h > 0 ? cell_h : 2;
+    long long lw = (long long)cols * 8, lh = (long long)rows * 8 * ch / cw;
+    if (lh > (long long)rows * 16) {
+        lh = (long long)rows * 16;
+        lw = (long long)cols * cw * 16 / ch;
+    }
+    while (lw > 16 && lh > 16 &&
+           bgi_term_fit(BGI_TERM_SYMBOLS, (int)lw, (int)lh, cols, rows, cell_w, cell_h, &L, &fell,
+                        &nc, &nr) != 0) {
+        lw -= lw / 100 + 1;
+        lh -= lh / 100 + 1;
+    }
+    *w = (int)(lw < 16 ? 16 : lw);
+    *h = (int)(lh < 16 ? 16 : lh);
+}

@@ -206,16 +206,13 @@ static int make_layout(term *t, bgi_display *d, int cols, int rows, int cw, int 
     rc = bgi_converter_init(&t->cv, &s, t->lw, t->lh, L->scale);
     if (rc)
         return rc;
-    /* what the kiosk may lay out for: the largest picture this window shows
-     * at scale 1 (pixel modes) or at 8 x 16 pixels per cell (symbols) */
+    /* what a kiosk may lay out for (bgi_display_size): the largest picture
+     * this window shows at scale 1 (pixel modes), or as densely as symbols may */
+    bgi_term_capacity(L->mode, cols, rows, cw, ch, &d->dev_w, &d->dev_h);
     if (L->mode == BGI_TERM_SYMBOLS) {
-        d->dev_w = cols * 8;
-        d->dev_h = rows * 16;
         d->ox = L->c0;
         d->oy = L->r0;
     } else {
-        d->dev_w = cols * L->cell_w;
-        d->dev_h = (rows - 1) * L->cell_h;
         d->ox = L->c0 * L->cell_w + L->px;
         d->oy = L->r0 * L->cell_h + L->py;
     }

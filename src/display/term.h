@@ -76,6 +76,11 @@ typedef struct bgi_term_layout {
 int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w, int cell_h,
                  bgi_term_layout *out, bool *fellback, int *need_cols, int *need_rows);
 
+/* The largest picture (about) that the window shows in mode m: at scale 1
+ * in pixel modes, at the densest symbols allow (for bgi_display_size: a
+ * kiosk that fills the window). */
+void bgi_term_capacity(bgi_term_mode m, int cols, int rows, int cell_w, int cell_h, int *w, int *h);
+
 /* The logical pixel under terminal position (x, y): 1-based cells, or
  * pixels of the text area when pixels is true. False when outside the
  * picture (the position is then clamped to its edge). */

@@ -141,6 +141,31 @@ static void test_pointer(void)
           "cell 8,5 -> %d,%d", lx, ly);
 }
 
+static void test_capacity(void)
+{
+    int w, h;
+    bgi_term_layout L;
+    bool fell;
+    int nc, nr;
+    bgi_term_capacity(BGI_TERM_SIXEL, 120, 45, 6, 13, &w, &h);
+    CHECK(w == 720 && h == 567, "sixel capacity %dx%d", w, h);
+    CHECK(bgi_term_fit(BGI_TERM_SIXEL, w, h, 120, 45, 6, 13, &L, &fell, &nc, &nr) == 0 && !fell &&
+          L.scale == 1, "sixel capacity fits");
+    /* symbols: what is reported always fits, and uses (nearly) the whole window */
+    static const int win[][4] = { { 160, 60, 0, 0 }, { 160, 60, 6, 13 }, { 200, 50, 10, 20 },
+                                  { 100, 40, 9, 9 }, { 80, 30, 8, 16 } };
+    for (unsigned i = 0; i < sizeof win / sizeof win[0]; i++) {
+        bgi_term_capacity(BGI_TERM_SYMBOLS, win[i][0], win[i][1], win[i][2], win[i][3], &w, &h);
+        int rc = bgi_term_fit(BGI_TERM_SYMBOLS, w, h, win[i][0], win[i][1], win[i][2], win[i][3], &L,
+                              &fell, &nc, &nr);
+        CHECK(rc == 0 && (L.nc >= win[i][0] - 2 || L.nr >= win[i][1] - 1),
+              "symbols capacity of %dx%d (cells %dx%d): %dx%d, rc %d, box %dx%d", win[i][0],
+              win[i][1], win[i][2], win[i][3], w, h, rc, L.nc, L.nr);
+    }
+    bgi_term_capacity(BGI_TERM_SYMBOLS, 160, 60, 0, 0, &w, &h);
+    CHECK(w == 1280 && h == 960, "160x60 of 1:2 cells: %dx%d", w, h);
+}
+
 static int got_b, got_x, got_y, got_press, got_n;
 static void on_mouse(void *ctx, int b, int x, int y, bool press)
 {
@@ -187,6 +212,7 @@ int main(void)
     test_modes();
     test_layout();
     test_pointer();
+    test_capacity();
     test_sgr_mouse();
     return check_result("test-term-unit");
 }

@@ -106,6 +106,34 @@ static void scene(void)
 
 static int scale_n(double scale, int n) { return (int)(n * scale) + 1; }
 
+/* n presents, best of 3: the whole page, or (square) an animation frame in
+ * which one 32x32 square changes. */
+static void time_presents(bgi_display *d, bgi_canvas *page, const uint32_t *lut, const char *mode,
+                          const char *what, int n, bool square)
+{
+    bgi_rect all = { 0, 0, 639, 479 }, sq = { 300, 200, 331, 231 };
+    double best = 1e9, bestc = 1e9;
+    long long bytes = 0;
+    for (int rep = 0; rep < 3; rep++) {
+        long long b0 = settle();
+        double t = now(), c = cpu();
+        for (int i = 0; i < n; i++) {
+            if (square) {
+                setfillstyle(SOLID_FILL, i & 1 ? LIGHTBLUE : MAGENTA);
+                bar(sq.x0, sq.y0, sq.x1, sq.y1);
+                page->dirty = bgi_rect_empty();
+            }
+            d->ops->present(d, page, lut, square ? sq : all, !square);
+        }
+        double dt = now() - t, dc = cpu() - c;
+        bytes = (settle() - b0) / n;
+        best = dt / n < best ? dt / n : best;
+        bestc = dc / n < bestc ? dc / n : bestc;
+    }
+    printf("term %-8s %s %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9lld bytes/frame\n", mode, what,
+           1 / best, best * 1e3, bestc * 1e3, bytes);
+}
+
 static void bench_mode(const char *mode, int cols, int rows, double scale)
 {
     struct winsize ws = { (unsigned short)rows, (unsigned short)cols, (unsigned short)(cols * 6),
@@ -141,41 +169,9 @@ static void bench_mode(const char *mode, int cols, int rows, double scale)
     bgi_canvas *page = &g->pages[g->visual];
     bgi_rect all = { 0, 0, 639, 479 };
     d.ops->present(&d, page, lut, all, true); /* the first frame also clears */
-    int n = scale_n(scale, 40);
-    double best = 1e9, bestc = 1e9;
-    long long bytes = 0;
-    for (int rep = 0; rep < 3; rep++) {
-        long long b0 = settle();
-        double t = now(), c = cpu();
-        for (int i = 0; i < n; i++)
-            d.ops->present(&d, page, lut, all, true);
-        double dt = now() - t, dc = cpu() - c;
-        bytes = (settle() - b0) / n;
-        best = dt / n < best ? dt / n : best;
-        bestc = dc / n < bestc ? dc / n : bestc;
-    }
-    printf("term %-8s full frame   %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9lld bytes/frame\n",
-           mode, 1 / best, best * 1e3, bestc * 1e3, bytes);
-    /* an animation frame: one 32x32 square changes */
-    n = scale_n(scale, 200);
-    best = bestc = 1e9;
-    for (int rep = 0; rep < 3; rep++) {
-        long long b0 = settle();
-        double t = now(), c = cpu();
-        for (int i = 0; i < n; i++) {
-            setfillstyle(SOLID_FILL, i & 1 ? LIGHTBLUE : MAGENTA);
-            bar(300, 200, 331, 231);
-            bgi_rect r = { 300, 200, 331, 231 };
-            page->dirty = bgi_rect_empty();
-            d.ops->present(&d, page, lut, r, false);
-        }
-        double dt = now() - t, dc = cpu() - c;
-        bytes = (settle() - b0) / n;
-        best = dt / n < best ? dt / n : best;
-        bestc = dc / n < bestc ? dc / n : bestc;
-    }
-    printf("term %-8s 32x32 damage %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9lld bytes/frame\n",
-           mode, 1 / best, best * 1e3, bestc * 1e3, bytes);
+
+    time_presents(&d, page, lut, mode, "full frame  ", scale_n(scale, 40), false);
+    time_presents(&d, page, lut, mode, "32x32 damage", scale_n(scale, 200), true);
     bgi_display_close(&d);
 }
 

@@ -102,6 +102,7 @@ static void at_exit(void)
 static int open_graphics(struct bgi *g, int w, int h, int colors)
 {
     static bool atexit_done;
+    bgi_require_good_script();
     if (g->opened)
         bgi_closegraph(g);
     if (alloc_pages(g, w, h) < 0)

@@ -102,4 +102,8 @@ int64_t *bgi_poly_points(struct bgi *g, int n, const int *pts);
 int64_t bgi_aspect_ry(const struct bgi *g, int r);
 void bgi_record_arc(struct bgi *g, int64_t cx, int64_t cy, int64_t rx, int64_t ry, int st, int end);
 
+/* A malformed BGI_INPUT ends the program with exit status 2, saying what is
+ * wrong and where, before anything is opened or a key read (keys.c). */
+void bgi_require_good_script(void);
+
 #endif

@@ -57,7 +57,8 @@ static void drop_source(bgi_input *in, int i)
 void bgi_input_open(bgi_input *in, bool console)
 {
     in->console = console;
-    /* not quiet: an unset BGI_INPUT is the normal case, so it is quiet */
+    /* quiet: an unset BGI_INPUT is the normal case, and a malformed one
+     * never gets here (bgi_require_good_script ended the program) */
     bgi_input_add_source(in, &bgi_source_script, true);
     if (console)
         bgi_input_open_console(in);

@@ -55,10 +55,14 @@ typedef struct bgi_input_source {
     void *priv;
 } bgi_input_source;
 
-/* Parses a BGI_INPUT script into q: characters, \r \n \e \t \\ escapes, and
- * {up} {down} {left} {right} {home} {end} {pgup} {pgdn} {ins} {del} {f1}..{f10}.
- * Returns 0 or -EINVAL for an unknown {name} (nothing is queued then). */
+/* Parses a BGI_INPUT script into q: characters, \r \n \e \t \\ \{ escapes, and
+ * {up} {down} {left} {right} {home} {end} {pgup} {pgdn} {ins} {del} {f1}..{f12}
+ * {bs} {tab} {enter} {esc} {space}. Returns 0, -EINVAL for an unknown
+ * escape or {name} or a { without } (nothing is queued then), or -ENOSPC. */
 int bgi_input_parse_script(const char *script, bgi_keyq *q);
+/* Checks the script in BGI_INPUT: 0 if unset, empty or well-formed;
+ * -EINVAL with what is wrong and at which character in why. */
+int bgi_input_check_script_env(char *why, size_t whylen);
 
 /*
  * The input of one context: the queue and its sources. The BGI layer calls

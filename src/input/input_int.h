@@ -38,8 +38,10 @@ unsigned bgi_keyq_room(const bgi_keyq *q);
 
 /* Parses a BGI_INPUT script, calling emit(ctx, byte) for each getch() byte
  * in order (emit may be NULL to only validate). Returns the number of bytes,
- * or -EINVAL (nothing emitted past the error is meaningful). */
-int bgi_script_parse(const char *script, void (*emit)(void *ctx, unsigned char b), void *ctx);
+ * or -EINVAL (nothing emitted past the error is meaningful) with what is
+ * wrong and where in why (NULL: not wanted). */
+int bgi_script_parse(const char *script, void (*emit)(void *ctx, unsigned char b), void *ctx,
+                     char *why, size_t whylen);
 
 /* Opens the scripted source s (ops bgi_source_script) on a copy of script,
  * as its open does on BGI_INPUT. Returns 0 or a negative errno, saying why. */

@@ -17,6 +17,12 @@ unattended = executable('test-core-unattended', 'test_unattended.c',
 test('core-unattended', find_program('unattended.sh'), args : [unattended], env : core_env,
   suite : 'core', timeout : 60)
 
+# A lab program under a slightly wrong environment (BGI_INPUT, BGI_SIZE,
+# BGI_SNAPSHOT, signals): what it is told, and its exit status.
+envcheck = executable('test-core-envcheck', 'envcheck.c',
+  include_directories : public_inc, link_with : libbarebgi.get_static_lib(), dependencies : lib_deps)
+test('core-environment', find_program('envcheck.py'), args : [envcheck], suite : 'core', timeout : 120)
+
 test('core-symbols', find_program('symbols.sh'),
   args : [libbarebgi.get_shared_lib(), meson.project_source_root() / 'include'],
   suite : 'core')

@@ -38,13 +38,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(script, data, size);
     script[size] = 0;
 
-    int n = bgi_script_parse(script, NULL, NULL);
+    char why[256] = "";
+    int n = bgi_script_parse(script, NULL, NULL, why, sizeof why);
     static bgi_keyq q;
     memset(&q, 0, sizeof q);
     int r = bgi_input_parse_script(script, &q);
     if (n < 0) {
-        if (r != n || !bgi_keyq_empty(&q))
-            abort(); /* an error queues nothing */
+        if (r != n || !bgi_keyq_empty(&q) || strncmp(why, "BGI_INPUT, character ", 21) != 0)
+            abort(); /* an error queues nothing and says where it is */
         free(script);
         return 0;
     }
@@ -53,7 +54,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(script);
         return 0;
     }
-    if (bgi_script_parse(script, emit, &s) != n || s.n != (size_t)n)
+    if (bgi_script_parse(script, emit, &s, NULL, 0) != n || s.n != (size_t)n)
         abort();
     if ((unsigned)n > BGI_KEYQ_SIZE - 1) {
         if (r != -ENOSPC)
@@ -71,7 +72,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* The scripted source, as a program reads it: a few keys, then room again. */
     {
         bgi_input_source src = {.ops = &bgi_source_script};
-        char why[256];
         if (bgi_script_source_open(&src, script, why, sizeof why) == 0) {
             memset(&q, 0, sizeof q);
             size_t got = 0;

@@ -42,9 +42,39 @@ int main(void)
     EXPECT("{UP}{F10}", 0, 72, 0, 68);
     EXPECT("x\\{up}", 'x', '{', 'u', 'p', '}');
     EXPECT("100 200\\r{f1}q", '1', '0', '0', ' ', '2', '0', '0', 13, 0, 59, 'q');
+    /* the keys the kiosk and its forms use, by name (issue 10) */
+    EXPECT("7{bs}8{tab}{enter}{esc}{space}", '7', 8, '8', 9, 13, 27, ' ');
+    EXPECT("{BS}{Enter}{f11}{F12}", 8, 13, 0, 133, 0, 134);
+
+    /* what is wrong, and at which character (1 for the first) */
+    static const struct { const char *script, *why; } msgs[] = {
+        {"{f99}", "BGI_INPUT, character 1: unknown key {f99} (keys: {up} "},
+        {"ab{f01}", "BGI_INPUT, character 3: unknown key {f01} "},
+        {"{", "BGI_INPUT, character 1: \"{\" has no closing } (a literal brace is \\{)"},
+        {"x{up", "BGI_INPUT, character 2: \"{up\" has no closing } "},
+        {"\\", "BGI_INPUT, character 1: the script ends in a lone \\ (a backslash is \\\\)"},
+        {"a\\", "BGI_INPUT, character 2: the script ends in a lone \\ "},
+        {"12\\q", "BGI_INPUT, character 3: unknown escape \\q (escapes: \\r \\n \\e \\t \\\\ \\{; Backspace is {bs})"},
+        {"\\b", "BGI_INPUT, character 1: unknown escape \\b "},
+        {"\\\x01", "BGI_INPUT, character 1: unknown escape \\\\x01 "},
+        {"ok{}", "BGI_INPUT, character 3: unknown key {} "},
+    };
+    for (size_t i = 0; i < sizeof msgs / sizeof msgs[0]; i++) {
+        char why[512] = "";
+        setenv("BGI_INPUT", msgs[i].script, 1);
+        CHECK_EQ(bgi_input_check_script_env(why, sizeof why), -EINVAL);
+        if (strncmp(why, msgs[i].why, strlen(msgs[i].why)) != 0) {
+            fprintf(stderr, "\"%s\": said \"%s\", expected \"%s...\"\n", msgs[i].script, why, msgs[i].why);
+            exit(1);
+        }
+    }
+    setenv("BGI_INPUT", "{up}ok", 1);
+    CHECK_EQ(bgi_input_check_script_env(NULL, 0), 0);
+    unsetenv("BGI_INPUT");
+    CHECK_EQ(bgi_input_check_script_env(NULL, 0), 0);
 
     /* errors queue nothing */
-    const char *bad[] = {"a{bogus}", "{f0}", "{f11}", "{f01}", "{up", "\\x", "tail\\", "{}"};
+    const char *bad[] = {"a{bogus}", "{f0}", "{f13}", "{f01}", "{f99}", "\\b", "\\q", "\\", "{", "{up", "\\x", "tail\\", "{}"};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         memset(&q, 0, sizeof q);
         CHECK_EQ(bgi_input_parse_script(bad[i], &q), -EINVAL);

@@ -59,14 +59,72 @@ BGI_EXPORT void bgi_graphdefaults(struct bgi *g)
     bgi_canvas_damage_all(&g->pages[g->visual]);
 }
 
-/* The logical size: the mode's, or BGI_SIZE=WxH for programs that want more. */
+/* BGI_SIZE's limits: at least two 8x8 characters each way (a smaller
+ * screen cannot show a line of text), at most 8192 (initwindow's limit; a
+ * page of 8192x8192 32-bit cells is already 256 MB). */
+#define BGI_SIZE_MIN 16
+#define BGI_SIZE_MAX 8192
+
+/* One decimal number of BGI_SIZE at *s, strictly: digits only, no sign, no
+ * spaces, within BGI_SIZE_MIN..BGI_SIZE_MAX. Returns the number or -1 with why. */
+static long size_number(const char **s, const char *what, char *why, size_t whylen)
+{
+    const char *p = *s, *start = *s;
+    long v = 0;
+    if (*p < '0' || *p > '9') {
+        snprintf(why, whylen, "the %s is not a decimal number", what);
+        return -1;
+    }
+    while (*p >= '0' && *p <= '9') {
+        if (v <= BGI_SIZE_MAX) /* stops growing once too large: no overflow */
+            v = v * 10 + (*p - '0');
+        p++;
+    }
+    if (v < BGI_SIZE_MIN || v > BGI_SIZE_MAX) {
+        snprintf(why, whylen, "the %s %.*s is %s %d", what, (int)(p - start > 20 ? 20 : p - start), start,
+                 v < BGI_SIZE_MIN ? "below" : "above", v < BGI_SIZE_MIN ? BGI_SIZE_MIN : BGI_SIZE_MAX);
+        return -1;
+    }
+    *s = p;
+    return v;
+}
+
+int bgi_parse_size(const char *e, int *w, int *h, char *why, size_t whylen)
+{
+    const char *p = e;
+    long ew = size_number(&p, "width", why, whylen);
+    if (ew < 0)
+        return -1;
+    if (*p != 'x' && *p != 'X') {
+        if (*p)
+            snprintf(why, whylen, "expected x after the width, found '%c'", *p);
+        else
+            snprintf(why, whylen, "no x and height after the width");
+        return -1;
+    }
+    p++;
+    long eh = size_number(&p, "height", why, whylen);
+    if (eh < 0)
+        return -1;
+    if (*p) {
+        snprintf(why, whylen, "there is more after the height");
+        return -1;
+    }
+    *w = (int)ew;
+    *h = (int)eh;
+    return 0;
+}
+
+/* The logical size: the mode's, or BGI_SIZE=WxH for programs that want more
+ * (checked by bgi_check_environment before anything opened). */
 static void mode_size(const bgi_mode_info *m, int *w, int *h)
 {
     *w = m->w;
     *h = m->h;
     const char *e = getenv("BGI_SIZE");
+    char why[128];
     int ew, eh;
-    if (e && sscanf(e, "%dx%d", &ew, &eh) == 2 && ew >= 16 && eh >= 16 && ew <= 8192 && eh <= 8192) {
+    if (e && *e && bgi_parse_size(e, &ew, &eh, why, sizeof why) == 0) {
         *w = ew;
         *h = eh;
     }
@@ -102,7 +160,7 @@ static void at_exit(void)
 static int open_graphics(struct bgi *g, int w, int h, int colors)
 {
     static bool atexit_done;
-    bgi_require_good_script();
+    bgi_check_environment();
     if (g->opened)
         bgi_closegraph(g);
     if (alloc_pages(g, w, h) < 0)
@@ -208,7 +266,7 @@ BGI_EXPORT void bgi_closegraph(struct bgi *g)
     if (g->snapshot_path) {
         int r = bgi_snapshot_ctx(g, g->snapshot_path);
         if (r < 0)
-            bgi_log_error("snapshot %s: %s", g->snapshot_path, strerror(-r));
+            bgi_snapshot_lost(g->snapshot_path, r);
     }
     if (g->textlayer_on) {
         fflush(stdout);

@@ -102,8 +102,22 @@ int64_t *bgi_poly_points(struct bgi *g, int n, const int *pts);
 int64_t bgi_aspect_ry(const struct bgi *g, int r);
 void bgi_record_arc(struct bgi *g, int64_t cx, int64_t cy, int64_t rx, int64_t ry, int st, int end);
 
-/* A malformed BGI_INPUT ends the program with exit status 2, saying what is
- * wrong and where, before anything is opened or a key read (keys.c). */
+/* The environment a run is configured by, checked before anything opens
+ * (environ.c): a malformed BGI_INPUT, BGI_SIZE or BGI_SNAPSHOT ends the
+ * program with exit status 2, saying what is wrong, where and why. The
+ * first checks them all (initgraph), the second BGI_INPUT alone (getch in
+ * text mode). */
+void bgi_check_environment(void);
 void bgi_require_good_script(void);
+/* BGI_SIZE's syntax: WxH, decimal, each 16..8192 (init.c). Returns 0, or
+ * -1 with why. */
+int bgi_parse_size(const char *s, int *w, int *h, char *why, size_t whylen);
+/* BGI_SNAPSHOT could not be written (err a negative errno): says so, and
+ * the program's exit status becomes BGI_EXIT_SNAPSHOT_LOST whatever main
+ * returns, so an unattended run does not pass without its result. */
+#define BGI_EXIT_SNAPSHOT_LOST 3
+void bgi_snapshot_lost(const char *path, int err);
+/* A snapshot path's format from its extension: 1 PNG, 0 PPM, -1 neither. */
+int bgi_snapshot_format(const char *path);
 
 #endif

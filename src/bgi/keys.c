@@ -94,21 +94,6 @@ static int tty_getch(void)
     return bgi_keyq_get(&tty_q);
 }
 
-void bgi_require_good_script(void)
-{
-    char why[512];
-    if (bgi_input_check_script_env(why, sizeof why) == 0)
-        return;
-    /* The one place the library ends a program on its own (with the
-     * unattended limit of present.c): a script is the whole of a run's
-     * keys, so a program that ran on without it, or on what is left of it,
-     * would answer keys nobody meant to give and its result would look
-     * right. Nothing is open yet, so there is nothing to restore. */
-    bgi_log_error("%s", why);
-    bgi_log_error("BGI_INPUT is not a valid key script: not running the program on other keys (exit status 2)");
-    exit(2);
-}
-
 static bgi_input text_input;
 static bool text_input_open;
 

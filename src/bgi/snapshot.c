@@ -71,19 +71,27 @@ static bool ends_with(const char *s, const char *suffix)
     return n >= m && strcasecmp(s + n - m, suffix) == 0;
 }
 
+int bgi_snapshot_format(const char *path)
+{
+    return ends_with(path, ".png") ? 1 : ends_with(path, ".ppm") ? 0 : -1;
+}
+
 BGI_EXPORT int bgi_snapshot_ctx(struct bgi *g, const char *path)
 {
     if (!g->opened)
         return -ENODEV;
     if (!path || !*path)
         return -EINVAL;
+    int png = bgi_snapshot_format(path);
+    if (png < 0)
+        return -EINVAL; /* the name would say a format the bytes are not */
     FILE *f = fopen(path, "wb");
     if (!f)
         return -errno;
     unsigned char *row = malloc((size_t)g->w * 3);
     int r = row ? 0 : -ENOMEM;
     if (row)
-        r = ends_with(path, ".png") ? write_png(g, f, row) : write_ppm(g, f, row);
+        r = png ? write_png(g, f, row) : write_ppm(g, f, row);
     free(row);
     if (fclose(f) != 0 && r == 0)
         r = -EIO;

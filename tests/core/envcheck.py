@@ -62,6 +62,56 @@ for script, why in bad_scripts.items():
 expect("BGI_INPUT good", {"BGI_INPUT": "a{bs}{enter}{f11}"}, 0,
        out="ran 640x480\nkey 97\nkey 8\nkey 13\nkey 0\nkey 133\n", args=["5"])
 
+# ---- BGI_SIZE: strict WxH, each 16..8192, refused with the reason ----
+bad_sizes = {
+    "0x0": "the width 0 is below 16",
+    "100000x100000": "the width 100000 is above 8192",
+    "-5x3": "the width is not a decimal number",
+    "1x1": "the width 1 is below 16",
+    "abc": "the width is not a decimal number",
+    "15x16": "the width 15 is below 16",
+    "16x15": "the height 15 is below 16",
+    "800x600junk": "there is more after the height",
+    "99999999999x5": "the width 99999999999 is above 8192",
+    "800": "no x and height after the width",
+    "800*600": "expected x after the width, found '*'",
+    " 800x600": "the width is not a decimal number",
+}
+for v, why in bad_sizes.items():
+    so, _ = expect(f"BGI_SIZE={v!r}", {"BGI_SIZE": v}, 2, err=[f'BGI_SIZE="{v}" refused: {why}', "16..8192",
+                                                               "exit status 2"])
+    if "ran" in so:
+        fail(f"BGI_SIZE={v!r}: the program ran")
+for v, size in {"800x600": "800x600", "800X600": "800x600", "16x16": "16x16", "8192x16": "8192x16"}.items():
+    expect(f"BGI_SIZE={v!r}", {"BGI_SIZE": v}, 0, out=f"ran {size}\n")
+# two wrong settings: both said, one exit
+expect("BGI_SIZE and BGI_INPUT wrong", {"BGI_SIZE": "1x1", "BGI_INPUT": "{x}"}, 2,
+       err=["BGI_SIZE=\"1x1\" refused", "unknown key {x}", "these settings"])
+
+# ---- BGI_SNAPSHOT: .png or .ppm, and a lost snapshot is a failed run ----
+for v in ("x.jpg", "noext", "shot.png.bak", tmp):
+    so, _ = expect(f"BGI_SNAPSHOT={v!r}", {"BGI_SNAPSHOT": v}, 2,
+                   err=["refused: the name must end in .png or .ppm", "exit status 2"])
+    if "ran" in so:
+        fail(f"BGI_SNAPSHOT={v!r}: the program ran")
+for ext, magic in ((".png", b"\x89PNG"), (".PPM", b"P6\n640 480\n255\n")):
+    path = os.path.join(tmp, "shot" + ext)
+    expect(f"BGI_SNAPSHOT=*{ext}", {"BGI_SNAPSHOT": path}, 0, out="ran 640x480")
+    with open(path, "rb") as f:
+        if not f.read().startswith(magic):
+            fail(f"{path}: not {magic!r}")
+    os.unlink(path)
+os.mkdir(os.path.join(tmp, "dir.png"))
+os.symlink("/dev/full", os.path.join(tmp, "full.png"))
+lost = {os.path.join(tmp, "dir.png"): "Is a directory",
+        os.path.join(tmp, "full.png"): "could not be written",
+        os.path.join(tmp, "no", "such.png"): "No such file or directory"}
+for path, why in lost.items():
+    expect(f"lost snapshot {os.path.basename(path)}", {"BGI_SNAPSHOT": path}, 3, out="ran 640x480",
+           err=[f"snapshot {path} could not be written", why, "exit status will be 3"])
+os.rmdir(os.path.join(tmp, "dir.png"))
+os.unlink(os.path.join(tmp, "full.png"))
+
 os.rmdir(tmp) if not os.listdir(tmp) else None
 print(f"{failures} failures")
 sys.exit(1 if failures else 0)

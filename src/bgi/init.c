@@ -192,6 +192,8 @@ static int open_graphics(struct bgi *g, int w, int h, int colors)
     g->snapshot_path = snap && *snap ? strdup(snap) : NULL;
     g->opened = true;
     g->graphics = true;
+    if (!console)
+        bgi_signals_install(g);
     if (!atexit_done) {
         atexit(at_exit);
         atexit_done = true;
@@ -259,8 +261,11 @@ BGI_EXPORT int bgi_initwindow(struct bgi *g, int width, int height)
 
 BGI_EXPORT void bgi_closegraph(struct bgi *g)
 {
+    if (bgi_signal_pending)
+        bgi_signal_act(g); /* comes back only when already acting */
     if (!g->opened)
         return;
+    bgi_signals_remove();
     if (g->graphics)
         bgi_present(g, true);
     if (g->snapshot_path) {

@@ -21,10 +21,22 @@ static inline void bgi_seterr(struct bgi *g, int code) { g->result = code; }
 /* The one context graphics.h acts on (bgi_current() returns it). */
 extern struct bgi bgi_the_context;
 
+/* SIGINT, SIGTERM, SIGHUP on the memory backend (signals.c): the signal
+ * waiting to be acted on (the snapshot written, then the program ended by
+ * it) at the next library call, 0 if none. Installed at initgraph when there
+ * is a snapshot to write, removed at closegraph. */
+#include <signal.h>
+extern volatile sig_atomic_t bgi_signal_pending;
+void bgi_signal_act(struct bgi *g);
+void bgi_signals_install(struct bgi *g);
+void bgi_signals_remove(void);
+
 /* True in graphics mode; otherwise records grNoInitGraph and returns false.
- * Every drawing call starts with it. */
+ * Every drawing call starts with it (and so acts on a pending signal). */
 static inline bool bgi_ready(struct bgi *g)
 {
+    if (bgi_signal_pending)
+        bgi_signal_act(g);
     if (g->graphics)
         return true;
     g->result = grNoInitGraph;

@@ -93,6 +93,8 @@ static void show(struct bgi *g, bool whole)
 
 void bgi_present(struct bgi *g, bool force)
 {
+    if (bgi_signal_pending)
+        bgi_signal_act(g);
     if (!g->opened)
         return;
     if (!force) {
@@ -128,7 +130,7 @@ void bgi_drawn_slow(struct bgi *g)
 static void sleep_ms(unsigned ms)
 {
     struct timespec ts = { (time_t)(ms / 1000u), (long)(ms % 1000u) * 1000000L };
-    while (nanosleep(&ts, &ts) < 0 && errno == EINTR)
+    while (nanosleep(&ts, &ts) < 0 && errno == EINTR && !bgi_signal_pending)
         ;
 }
 

@@ -129,7 +129,7 @@ bool bgi_input_poll(bgi_input *in, int timeout_ms)
             wait = hint;
         if (n == 0 && wait < 0)
             wait = 10; /* sources without descriptors: look again soon */
-        /* a signal (the terminal was resized, our VT came back) may want a
+        /* a signal (the terminal was resized, our VT came back, SIGTERM on the memory backend) may want a
          * present: the callers present and wait again */
         if (poll(fds, (nfds_t)n, wait) < 0)
             return false;

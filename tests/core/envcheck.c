@@ -2,7 +2,8 @@
  * envcheck.c - a lab program for envcheck.py: what the environment makes
  * of it. Prints "ran WxH" once initgraph succeeded, then reads as many keys
  * as argv[1] says (printing each as "key N"), draws a line, and ends with
- * closegraph. argv[1] "wait": loops on delay(10) until a signal ends it.
+ * closegraph. argv[1] "wait": loops on delay(10) until a signal ends it;
+ * "spin": loops without calling the library at all.
  */
 #include <graphics.h>
 #include <stdio.h>
@@ -27,6 +28,12 @@ int main(int argc, char **argv)
         fflush(stdout);
         for (;;)
             delay(10);
+    }
+    if (argc > 1 && strcmp(argv[1], "spin") == 0) {
+        printf("waiting\n");
+        fflush(stdout);
+        for (volatile unsigned long n = 0;; n++)
+            ;
     }
     int keys = argc > 1 ? atoi(argv[1]) : 0;
     for (int i = 0; i < keys; i++)

@@ -112,6 +112,50 @@ for path, why in lost.items():
 os.rmdir(os.path.join(tmp, "dir.png"))
 os.unlink(os.path.join(tmp, "full.png"))
 
+# ---- signals on the memory backend: the snapshot is written and said ----
+def signalled(name, sig, mode, env, expect_err):
+    path = os.path.join(tmp, name + ".png")
+    e = {k: v for k, v in os.environ.items() if not k.startswith("BGI_")}
+    e.update({"BGI_BACKEND": "memory", "BGI_SNAPSHOT": path}, **env)
+    p = subprocess.Popen([prog, mode], env=e, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE)
+    line = p.stdout.readline()  # "ran ..."
+    if mode in ("wait", "spin"):
+        line = p.stdout.readline()
+    if not line:
+        fail(f"{name}: the program did not start")
+        p.kill()
+        return
+    p.send_signal(sig)
+    try:
+        _, err = p.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        fail(f"{name}: still running 30 s after the signal")
+        return
+    err = err.decode(errors="replace")
+    ok = p.returncode == -sig and expect_err in err and os.path.exists(path)
+    if ok:
+        with open(path, "rb") as f:
+            ok = f.read(4) == b"\x89PNG"
+    if not ok:
+        fail(f"{name}: status {p.returncode}, snapshot {'there' if os.path.exists(path) else 'missing'}, "
+             f"stderr {err!r}")
+    else:
+        print(f"ok: {name}")
+    if os.path.exists(path):
+        os.unlink(path)
+
+
+realtime = {"BGI_REALTIME": "1"}
+signalled("sigterm-delay", signal.SIGTERM, "wait", realtime, "SIGTERM: writing the snapshot")
+signalled("sigint-delay", signal.SIGINT, "wait", realtime, "SIGINT: writing the snapshot")
+signalled("sighup-delay", signal.SIGHUP, "wait", realtime, "SIGHUP: writing the snapshot")
+# waiting in getch on a pipe that stays open
+signalled("sigterm-getch", signal.SIGTERM, "1", {}, "SIGTERM: writing the snapshot")
+# no library call at all: the watchdog writes it
+signalled("sigterm-spin", signal.SIGTERM, "spin", {}, "(the program made no library call for 1 s)")
+
 os.rmdir(tmp) if not os.listdir(tmp) else None
 print(f"{failures} failures")
 sys.exit(1 if failures else 0)

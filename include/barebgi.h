@@ -118,6 +118,9 @@ void bgi_gettextsettings(struct bgi *g, struct textsettingstype *info);
 int bgi_textheight(struct bgi *g, const char *s);
 int bgi_textwidth(struct bgi *g, const char *s);
 int bgi_installuserfont(struct bgi *g, const char *path);
+/* registerbgidriver / registerbgifont, the object as an address (far or near). */
+int bgi_registerbgidriver(struct bgi *g, const void *driver);
+int bgi_registerbgifont(struct bgi *g, const void *font);
 
 void bgi_setviewport(struct bgi *g, int left, int top, int right, int bottom, int clip);
 void bgi_getviewsettings(struct bgi *g, struct viewporttype *vp);

@@ -189,12 +189,23 @@ int getmaxmode(void);
 char *getmodename(int mode_number);
 char *getdrivername(void);
 void getmoderange(int graphdriver, int *lomode, int *himode);
-/* Driver and font registration: accepted for compatibility, drivers are built in. */
+/* Driver and font registration: accepted for compatibility, drivers are built in.
+ * The objects Turbo C's BGIOBJ linked in are these functions (they do
+ * nothing): registerbgidriver(EGAVGA_driver) returns VGA,
+ * registerbgifont(triplex_font) the font's number (TRIPLEX_FONT, SMALL_FONT,
+ * SANS_SERIF_FONT, GOTHIC_FONT), as Borland's; NULL gives grInvalidDriver /
+ * grInvalidFont, and so does any other pointer given to registerbgifont
+ * (Borland checks the font header it points to; nothing else is a font). */
 int installuserdriver(const char *name, int (*detect)(void));
 int registerbgidriver(void (*driver)(void));
 int registerbgifont(void (*font)(void));
 int registerfarbgidriver(void *driver);
 int registerfarbgifont(void *font);
+void EGAVGA_driver(void);
+void triplex_font(void);
+void small_font(void);
+void sansserif_font(void);
+void gothic_font(void);
 /* setgraphbufsize - returns the previous size (4096 at first); fills need no fixed buffer here. */
 unsigned setgraphbufsize(unsigned bufsize);
 void *_graphgetmem(unsigned size);

@@ -91,8 +91,22 @@ static int64_t text_height(struct bgi *g)
     return bgi_stroke_text_height(f, stroke_scale(g));
 }
 
+/* Before initgraph (and after closegraph) the text calls do nothing and
+ * graphresult() says grNoInitGraph, "graphics not installed (use
+ * initgraph)", as Borland's do: its settings belong to the graphics system
+ * initgraph installs, and initgraph resets them anyway. */
+static bool installed(struct bgi *g)
+{
+    if (g->opened)
+        return true;
+    bgi_seterr(g, grNoInitGraph);
+    return false;
+}
+
 BGI_EXPORT int bgi_textwidth(struct bgi *g, const char *s)
 {
+    if (!installed(g))
+        return 0;
     if (!s)
         return 0;
     return bgi_clamp_int(text_width(g, (const unsigned char *)s, strlen(s)));
@@ -101,6 +115,8 @@ BGI_EXPORT int bgi_textwidth(struct bgi *g, const char *s)
 BGI_EXPORT int bgi_textheight(struct bgi *g, const char *s)
 {
     (void)s; /* Borland's textheight depends on the font and size only */
+    if (!installed(g))
+        return 0;
     return bgi_clamp_int(text_height(g));
 }
 
@@ -170,6 +186,8 @@ BGI_EXPORT void bgi_outtext(struct bgi *g, const char *s)
 
 BGI_EXPORT void bgi_settextstyle(struct bgi *g, int font, int direction, int charsize)
 {
+    if (!installed(g))
+        return;
     if (direction != HORIZ_DIR && direction != VERT_DIR) {
         bgi_log_bug("settextstyle: direction %d", direction);
         bgi_seterr(g, grError);
@@ -202,6 +220,8 @@ BGI_EXPORT void bgi_settextstyle(struct bgi *g, int font, int direction, int cha
 
 BGI_EXPORT void bgi_settextjustify(struct bgi *g, int horiz, int vert)
 {
+    if (!installed(g))
+        return;
     if (horiz < LEFT_TEXT || horiz > RIGHT_TEXT || vert < BOTTOM_TEXT || vert > TOP_TEXT) {
         bgi_log_bug("settextjustify: %d, %d", horiz, vert);
         bgi_seterr(g, grError);
@@ -213,6 +233,8 @@ BGI_EXPORT void bgi_settextjustify(struct bgi *g, int horiz, int vert)
 
 BGI_EXPORT void bgi_setusercharsize(struct bgi *g, int multx, int divx, int multy, int divy)
 {
+    if (!installed(g))
+        return;
     if (multx <= 0 || divx <= 0 || multy <= 0 || divy <= 0) {
         bgi_log_bug("setusercharsize: %d/%d, %d/%d", multx, divx, multy, divy);
         bgi_seterr(g, grError);
@@ -246,6 +268,8 @@ BGI_EXPORT void bgi_gettextsettings(struct bgi *g, struct textsettingstype *info
 
 BGI_EXPORT int bgi_installuserfont(struct bgi *g, const char *path)
 {
+    if (!installed(g))
+        return grNoInitGraph;
     struct bgi_fonts *fonts = fonts_of(g);
     int r = fonts ? bgi_fonts_install(fonts, path) : grNoFontMem;
     if (r < 0)

@@ -32,6 +32,12 @@ BGI_EXPORT void bgi_getviewsettings(struct bgi *g, struct viewporttype *vp)
 {
     if (!vp)
         return;
+    if (!g->opened) {
+        /* no mode, no viewport: not the last mode's (getmaxx is 0 too) */
+        memset(vp, 0, sizeof *vp);
+        bgi_seterr(g, grNoInitGraph);
+        return;
+    }
     vp->left = g->vp_left;
     vp->top = g->vp_top;
     vp->right = g->vp_right;

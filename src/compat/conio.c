@@ -5,6 +5,7 @@
  */
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -137,19 +138,30 @@ static void advance(const char *s)
 
 BGI_EXPORT int cprintf(const char *fmt, ...)
 {
-    char buf[1024];
-    va_list ap;
+    /* Any length: Borland's returns the number of characters output, all
+     * of them written; a short stack buffer serves the usual prompt */
+    char small[1024], *buf = small;
+    va_list ap, again;
     va_start(ap, fmt);
-    int n = vsnprintf(buf, sizeof buf, fmt, ap);
+    va_copy(again, ap);
+    int n = vsnprintf(small, sizeof small, fmt, ap);
     va_end(ap);
-    if (n < 0)
-        return n;
-    if (layer()) {
-        bgi_textlayer_write(layer(), buf, strlen(buf));
-        return n;
+    if (n >= (int)sizeof small) {
+        buf = malloc((size_t)n + 1);
+        if (buf)
+            vsnprintf(buf, (size_t)n + 1, fmt, again);
     }
-    fputs(buf, stdout);
-    advance(buf);
+    va_end(again);
+    if (n < 0 || !buf)
+        return -1; /* EOF: a bad format, or no memory for the whole text */
+    if (layer()) {
+        bgi_textlayer_write(layer(), buf, (size_t)n);
+    } else {
+        fwrite(buf, 1, (size_t)n, stdout);
+        advance(buf);
+    }
+    if (buf != small)
+        free(buf);
     return n;
 }
 

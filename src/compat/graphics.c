@@ -23,10 +23,18 @@ BGI_EXPORT void getmoderange(int gd, int *lo, int *hi) { bgi_getmoderange(G, gd,
 
 /* Drivers and fonts are built in: registration succeeds and changes nothing. */
 BGI_EXPORT int installuserdriver(const char *name, int (*detect)(void)) { (void)name; (void)detect; return VGA; }
-BGI_EXPORT int registerbgidriver(void (*driver)(void)) { (void)driver; return VGA; }
-BGI_EXPORT int registerbgifont(void (*font)(void)) { (void)font; return 1; }
-BGI_EXPORT int registerfarbgidriver(void *driver) { (void)driver; return VGA; }
-BGI_EXPORT int registerfarbgifont(void *font) { (void)font; return 1; }
+/* The linked-in driver and fonts of BGIOBJ: only their addresses matter
+ * (register.c). Each does something different so no linker folds them. */
+static volatile int linked_object;
+BGI_EXPORT void EGAVGA_driver(void) { linked_object = VGA; }
+BGI_EXPORT void triplex_font(void) { linked_object = TRIPLEX_FONT; }
+BGI_EXPORT void small_font(void) { linked_object = SMALL_FONT; }
+BGI_EXPORT void sansserif_font(void) { linked_object = SANS_SERIF_FONT; }
+BGI_EXPORT void gothic_font(void) { linked_object = GOTHIC_FONT; }
+BGI_EXPORT int registerbgidriver(void (*driver)(void)) { return bgi_registerbgidriver(G, (const void *)driver); }
+BGI_EXPORT int registerbgifont(void (*font)(void)) { return bgi_registerbgifont(G, (const void *)font); }
+BGI_EXPORT int registerfarbgidriver(void *driver) { return bgi_registerbgidriver(G, driver); }
+BGI_EXPORT int registerfarbgifont(void *font) { return bgi_registerbgifont(G, font); }
 /* The flood/scan buffer needs no size here (fills use the heap as they
  * need), but the call returns the previous size, as Borland's does. */
 BGI_EXPORT unsigned setgraphbufsize(unsigned size)

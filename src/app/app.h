@@ -8,6 +8,8 @@
 enum { EXIT_USAGE = 2 };
 
 /* cli.c */
+/* argv with every "--name=value" split in two (args.c); *argc updated. */
+char **split_option_values(int *argc, char **argv);
 int cmd_list(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_help(int argc, char **argv);

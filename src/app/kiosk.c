@@ -321,7 +321,11 @@ int cmd_kiosk(int argc, char **argv)
             continue;
         }
         if (!strcmp(argv[i], "--snapshot-dir") && i + 1 < argc) {
-            play_snapshot_dir = argv[++i];
+            char err[300];
+            if (play_set_snapshot_dir(argv[++i], err, sizeof err) < 0) {
+                fprintf(stderr, "bgilab kiosk: %s\n", err);
+                return EXIT_USAGE;
+            }
             continue;
         }
         fprintf(stderr, "bgilab kiosk: unexpected argument '%s'\n", argv[i]);

@@ -43,6 +43,7 @@ int main(int argc, char **argv)
 {
     if (argc < 2)
         return default_action();
+    argv = split_option_values(&argc, argv);
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help"))
         return cmd_help(argc - 1, argv + 1);

@@ -3,6 +3,7 @@
 bgilab_sources = files('main.c', 'cli.c', 'render.c', 'play.c', 'kiosk.c',
   'check.c', 'check_spec.c', 'check_run.c', 'check_pic.c', 'check_class.c',
   'screen.c', 'report.c', 'ui.c')
+bgilab_sources += files('args.c')
 bgilab = executable('bgilab', bgilab_sources,
   include_directories : [lab_inc],
   link_with : liblab,

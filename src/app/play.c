@@ -3,8 +3,12 @@
 #include <barebgi.h>
 #include <conio.h>
 #include <dos.h>
+#include <errno.h>
+#include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
+#include "../filekind.h"
 #include "app.h"
 #include "play.h"
 #include "views.h"
@@ -14,6 +18,26 @@ unsigned play_idle_ms;
 const char *play_snapshot_dir;
 int play_timed_out;
 int play_first_step = -1;
+
+int play_set_snapshot_dir(const char *dir, char *err, size_t errlen)
+{
+    struct stat st;
+    if (!*dir) {
+        /* "" would make the pictures "/0000.ppm": the root directory */
+        snprintf(err, errlen, "--snapshot-dir: empty (name a directory; . for this one)");
+        return -1;
+    }
+    if (stat(dir, &st) < 0) {
+        snprintf(err, errlen, "--snapshot-dir: %.200s: %s", dir, strerror(errno));
+        return -1;
+    }
+    if (!S_ISDIR(st.st_mode)) {
+        snprintf(err, errlen, "--snapshot-dir: %.200s is %s, not a directory", dir, bgi_file_kind(st.st_mode));
+        return -1;
+    }
+    play_snapshot_dir = dir;
+    return 0;
+}
 
 /* The test hook: the screen as the user sees it while a key is awaited. */
 static void snapshot_before_key(void)

@@ -22,6 +22,9 @@ extern int play_timed_out;
 /* Test hook (bgilab kiosk --snapshot-dir DIR): when set, every read_key first
  * writes the visible page to DIR/0000.ppm, DIR/0001.ppm, ... */
 extern const char *play_snapshot_dir;
+/* Sets it to dir, an existing directory (never "": that would be /).
+ * Returns 0, or -1 with why. */
+int play_set_snapshot_dir(const char *dir, char *err, size_t errlen);
 
 /* The step the stepping views open at (-1: the last; bgilab run --step K). */
 extern int play_first_step;

@@ -75,6 +75,7 @@ struct lab_module;
 struct lab_args {
     const struct lab_module *module;
     struct lab_value v[LAB_MAX_PARAMS];
+    unsigned given; /* bit i: v[i] was set after the defaults (by the user) */
 };
 
 /* Accessors by name (a name the module does not have is a programming error:
@@ -85,6 +86,8 @@ int lab_choice(const struct lab_args *a, const char *name);
 const char *lab_choice_word(const struct lab_args *a, const char *name); /* static string */
 /* lab_points - number of vertices; *xy points at x0,y0,x1,y1,... */
 int lab_points(const struct lab_args *a, const char *name, const double **xy);
+/* lab_given - was parameter name set by the user, not left at its default? */
+int lab_given(const struct lab_args *a, const char *name);
 /* lab_text - a LAB_FILE value ("" for none; points into a). */
 const char *lab_text(const struct lab_args *a, const char *name);
 

@@ -9,8 +9,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include "../filekind.h"
 #include "lab.h"
 
 static int find_param(const struct lab_module *m, const char *name)
@@ -107,7 +110,14 @@ int lab_args_defaults(const struct lab_module *m, struct lab_args *a)
             fprintf(stderr, "bgilab: BUG: %s: default of %s\n", m->name, err);
             return -1;
         }
+    a->given = 0;
     return 0;
+}
+
+int lab_given(const struct lab_args *a, const char *name)
+{
+    int i = find_param(a->module, name);
+    return i >= 0 && (a->given >> i & 1u);
 }
 
 static void range_text(const struct lab_param *p, char *buf, size_t len)
@@ -198,20 +208,27 @@ static int set_file(const struct lab_param *p, struct lab_value *v, const char *
         return -1;
     }
     if (n > 0) {
+        /* non-blocking: opening a FIFO nobody writes to must not hang */
+        int fd = open(text, O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
         struct stat st;
-        FILE *f = NULL;
-        if (stat(text, &st) < 0 || (!S_ISREG(st.st_mode) && (errno = EISDIR)) ||
-            !(f = fopen(text, "rb"))) {
+        if (fd < 0 || fstat(fd, &st) < 0) {
             snprintf(err, errlen, "--%s: cannot read '%.200s': %s", p->name, text, strerror(errno));
+            if (fd >= 0)
+                close(fd);
             return -1;
         }
-        fclose(f);
+        close(fd);
+        if (!S_ISREG(st.st_mode)) {
+            snprintf(err, errlen, "--%s: '%.200s' is %s, not a file to read", p->name, text,
+                     bgi_file_kind(st.st_mode));
+            return -1;
+        }
     }
     memcpy(v->text, text, n + 1);
     return 0;
 }
 
-int lab_args_set(struct lab_args *a, const char *name, const char *text, char *err, size_t errlen)
+static int set_value(struct lab_args *a, const char *name, const char *text, char *err, size_t errlen)
 {
     const struct lab_module *m = a->module;
     int i = find_param(m, name);
@@ -309,4 +326,13 @@ void lab_args_format(const struct lab_args *a, int i, char *buf, size_t len)
         break;
     }
     }
+}
+
+int lab_args_set(struct lab_args *a, const char *name, const char *text, char *err, size_t errlen)
+{
+    int r = set_value(a, name, text, err, errlen);
+    int i = r == 0 ? find_param(a->module, name) : -1;
+    if (i >= 0)
+        a->given |= 1u << i;
+    return r;
 }

@@ -37,6 +37,7 @@
 #include "graphics.h"
 #include "text.h"
 #include "../bgi/log.h"
+#include "../filekind.h"
 
 static const struct {
     const char *chr, *file;
@@ -99,14 +100,25 @@ static const char *font_dir(void)
     return d && *d ? d : BAREBGI_HERSHEY_DIR;
 }
 
-/* Reads a whole regular file of at most BGI_JHF_MAX_BYTES. */
+/* What the last font path read_file refused was, if not a regular file
+ * (for the message; fonts load on the program's thread only). */
+static const char *refused_kind;
+
+/* Reads a whole regular file of at most BGI_JHF_MAX_BYTES. Opened without
+ * blocking and checked before any read: a FIFO never hangs the program. */
 static int read_file(const char *path, char **buf, size_t *len)
 {
-    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    refused_kind = NULL;
+    int fd = open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     if (fd < 0)
         return errno == ENOMEM ? grNoFontMem : grFontNotFound;
     struct stat st;
-    if (fstat(fd, &st) < 0 || !S_ISREG(st.st_mode)) {
+    if (fstat(fd, &st) < 0) {
+        close(fd);
+        return grFontNotFound;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        refused_kind = bgi_file_kind(st.st_mode);
         close(fd);
         return grFontNotFound;
     }
@@ -136,6 +148,10 @@ static int read_file(const char *path, char **buf, size_t *len)
 
 static void bgi_log_font_error(const char *path, int err)
 {
+    if (err == grFontNotFound && refused_kind) {
+        bgi_log_info("stroked font %s: is %s, not a font file; using DEFAULT_FONT", path, refused_kind);
+        return;
+    }
     bgi_log_info("stroked font %s: %s", path,
                  err == grFontNotFound ? "not found (set BGI_FONTDIR?), using DEFAULT_FONT"
                  : err == grNoFontMem  ? "out of memory"

@@ -10,6 +10,8 @@ endforeach
 test('test_cli', find_program('test_cli.sh'),
   args : [bgilab.full_path(), meson.current_source_dir() / 'golden.txt'],
   depends : bgilab, suite : 'lab', timeout : 60)
+test('test_cli_input', find_program('test_cli_input.sh'), args : [bgilab.full_path()],
+  depends : bgilab, suite : 'lab', timeout : 60)
 # The kiosk driven by key scripts (snapshots before every key).
 test_kiosk = executable('test_kiosk', 'test_kiosk.c',
   include_directories : [lab_inc, public_inc],

@@ -40,3 +40,10 @@ foreach t : ['chr', 'chrfiles']
     dependencies : lib_deps)
   test('text_' + t, exe, args : [text_trip_chr], env : text_test_env, suite : 'text', timeout : 60)
 endforeach
+
+# A font path that is a FIFO, a directory or a device: never blocks, says what it is.
+exe = executable('test_text_fifo', 'test_fifo.c',
+  include_directories : text_test_inc,
+  link_with : libbarebgi.get_static_lib(),
+  dependencies : lib_deps)
+test('text_fifo', exe, env : text_test_env, suite : 'text', timeout : 30)

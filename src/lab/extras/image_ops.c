@@ -71,7 +71,16 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         return lab_fail(r, "out of memory");
     r->data = d;
     r->free_data = free_images;
-    switch (lab_choice(a, "source")) {
+    /* A file given is the file used: --file alone means --source file,
+     * and a --source that would not read it is a contradiction to say. */
+    int source = lab_choice(a, "source");
+    if (lab_text(a, "file")[0] && source != 2) {
+        if (lab_given(a, "source"))
+            return lab_fail(r, "--file %s is read only with --source file, not with --source %s",
+                            lab_text(a, "file"), lab_choice_word(a, "source"));
+        source = 2;
+    }
+    switch (source) {
     case 0: rc = lab_image_sample(&d->in, 1, 240, 180); break;
     case 1: rc = lab_image_sample(&d->in, 0, 240, 180); break;
     default: {

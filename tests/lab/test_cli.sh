@@ -92,7 +92,7 @@ has "image png" "$T/out" "input 640x480, result 640x480"
 check "image missing" 2 "$B" run image-ops --source file --file "$T/nope.png" --trace
 has "image missing" "$T/err" "--file: cannot read '$T/nope.png': No such file or directory"
 check "image directory" 2 "$B" run image-ops --source file --file "$T" --trace
-has "image directory" "$T/err" "--file: cannot read '$T': Is a directory"
+has "image directory" "$T/err" "--file: '$T' is a directory, not a file to read"
 printf 'hello' >"$T/junk.png"
 check "image junk" 2 "$B" run image-ops --source file --file "$T/junk.png" --trace
 has "image junk" "$T/err" "not a PNG, PPM, PGM or BMP image"

@@ -60,7 +60,7 @@ int main(void)
     CHECK(lab_args_defaults(lab_find("image-ops"), &a) == 0 && !strcmp(lab_text(&a, "file"), ""));
     CHECK(lab_args_set(&a, "file", "/nonexistent/x.png", err, sizeof err) < 0 &&
           strstr(err, "--file: cannot read '/nonexistent/x.png': No such file or directory"));
-    CHECK(lab_args_set(&a, "file", "/", err, sizeof err) < 0 && strstr(err, "Is a directory"));
+    CHECK(lab_args_set(&a, "file", "/", err, sizeof err) < 0 && strstr(err, "is a directory, not a file to read"));
     CHECK(lab_args_set(&a, "file", "/proc/self/exe", err, sizeof err) == 0 && !strcmp(lab_text(&a, "file"), "/proc/self/exe"));
     char fbuf[LAB_MAX_TEXT];
     for (int i = 0; i < lab_find("image-ops")->nparams; i++)

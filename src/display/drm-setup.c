@@ -299,6 +299,7 @@ int bgi_drm_setup(drm_out *o, int w, int h, char *why, size_t whylen)
         int rc = try_card(o, path, w, h, why, whylen);
         if (rc == 0)
             return 0;
+        bgi_log_debug("drm: %s (trying the next card)", why);
         /* Report the most telling reason: a permission or busy error beats
          * "not a display controller". */
         if (!first_rc || (first_rc == -ENODEV && rc != -ENODEV)) {

@@ -15,7 +15,7 @@
  *   bgiprobe state [TTY]           prints "kd=<KDGETMODE> kb=<KDGKBMODE> vt=<VT mode> fg=<active VT>"
  *   bgiprobe kboff [TTY]           sets K_OFF (a crashed predecessor)
  *   bgiprobe kbmode N              sets tty1's keyboard mode to N (K_XLATE 1, K_UNICODE 3)
- *   bgiprobe crtcwatch FILE        keeps /dev/dri/card0 open, writes the scanned-out fb id to FILE
+ *   bgiprobe crtcwatch FILE [CARD] keeps CARD (/dev/dri/card0) open, writes the scanned-out fb id to FILE
  * Options before the command: --uid N --gid N (drop privileges first).
  */
 #include <errno.h>
@@ -292,9 +292,9 @@ static int cmd_kboff(const char *tty)
  * restore fbcon by itself when a test program closes it: what the screen
  * shows afterwards is then what the program restored. Writes the CRTC's
  * framebuffer id to FILE every 50 ms. */
-static int cmd_crtcwatch(const char *file)
+static int cmd_crtcwatch(const char *file, const char *card)
 {
-    int fd = open("/dev/dri/card0", O_RDWR | O_CLOEXEC);
+    int fd = open(card ? card : "/dev/dri/card0", O_RDWR | O_CLOEXEC);
     if (fd < 0)
         return 1;
     drmDropMaster(fd);
@@ -362,7 +362,7 @@ int main(int argc, char **argv)
     }
 #if BAREBGI_HAVE_DRM
     if (strcmp(cmd, "crtcwatch") == 0 && arg)
-        return cmd_crtcwatch(arg);
+        return cmd_crtcwatch(arg, a + 2 < argc ? argv[a + 2] : NULL);
 #endif
     if (strcmp(cmd, "cursorshape") == 0) { /* for the host's expected screens */
         for (int i = 0; i < BGI_CURSOR_H; i++)

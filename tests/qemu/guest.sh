@@ -14,7 +14,7 @@
 export PATH=/bin
 . /etc/probe.conf
 echo 1 >/proc/sys/kernel/printk
-exec </dev/null >/dev/ttyS0 2>&1 3</dev/ttyS0
+exec </dev/null >$SERIAL 2>&1 3<$SERIAL
 stty -echo -icrnl <&3 2>/dev/null
 
 echo "@@BOOTED $(cut -d' ' -f1 /proc/uptime)"
@@ -43,7 +43,7 @@ crtc() { [ -f /tmp/crtc ] && cat /tmp/crtc || echo -; }
 shot() { echo "@@SHOT $1 - - 0x0 0 0 0"; read -r ack <&3; }
 
 if [ "$DRM" = 1 ]; then
-    bgiprobe crtcwatch /tmp/crtc &
+    bgiprobe crtcwatch /tmp/crtc "$CARD" &
     wait_file /tmp/crtc . || fail crtcwatch "no /tmp/crtc"
 fi
 TEXT_STATE=$(bgiprobe state)
@@ -179,8 +179,8 @@ lab() {
 ask() {
     be=$1
     rm -f /tmp/ask.out
-    setsid -c sh -c "BGI_BACKEND=$be labdemo ask 2>/dev/ttyS0; echo \$? >/tmp/ask.st; \
-        echo @@WANTKEYS ok >/dev/ttyS0; read -r line; echo \"\$line\" >/tmp/ask.out" \
+    setsid -c sh -c "BGI_BACKEND=$be labdemo ask 2>$SERIAL; echo \$? >/tmp/ask.st; \
+        echo @@WANTKEYS ok >$SERIAL; read -r line; echo \"\$line\" >/tmp/ask.out" \
         </dev/tty1 >/dev/tty1 2>&1 &
     apid=$!
     wait_file /tmp/ask.out . || fail "ask-$be-line" "no line read"
@@ -200,7 +200,7 @@ crtmode() {
     be=$1
     rm -f /tmp/crt.out /tmp/crt.st /tmp/crt.line
     setsid -c sh -c "{ BGI_BACKEND=$be labdemo crtmode; echo \$? >/tmp/crt.st; } 2>&1 >/dev/tty1 | \
-        tee /tmp/crt.out >/dev/ttyS0; echo @@WANTKEYS ok >/dev/ttyS0; read -r line; \
+        tee /tmp/crt.out >$SERIAL; echo @@WANTKEYS ok >$SERIAL; read -r line; \
         echo \"\$line\" >/tmp/crt.line" </dev/tty1 >/dev/tty1 2>&1 &
     cpid=$!
     if wait_file /tmp/crt.out '^@@CRT text'; then
@@ -247,7 +247,7 @@ ttyquit() {
     chmod 660 /dev/dri/card0 /dev/fb0 2>/dev/null
     chown 1000 /dev/tty1
     rm -f /tmp/tq.st
-    setsid -c sh -c "BGI_DEBUG=1 BGI_BACKEND=$be labdemo --uid 1000 --gid 44 loop 2>/dev/ttyS0; echo \$? >/tmp/tq.st" \
+    setsid -c sh -c "BGI_DEBUG=1 BGI_BACKEND=$be labdemo --uid 1000 --gid 44 loop 2>$SERIAL; echo \$? >/tmp/tq.st" \
         </dev/tty1 >/dev/tty1 2>&1 &
     tpid=$!
     wait_file /tmp/tq.st . || { fail "ttyquit-$be-ended" "still running"; pkill -TERM labdemo; wait_file /tmp/tq.st .; }
@@ -536,6 +536,14 @@ for t in $TESTS; do
                    "fbdev: /dev/fb0: Permission denied (add the user to the video group)"; do
             echo "$out" | grep -qF "$why" && pass labfallback-reason || fail labfallback-reason "no '$why'"
         done ;;
+    cards)
+        # card0 is vgem (no mode setting, as a Raspberry Pi's V3D): auto takes
+        # the card with a connected display, and says why it skipped card0
+        for c in /sys/class/drm/card?; do echo "  $c: $(cat $c/device/uevent 2>/dev/null | grep DRIVER)"; done
+        which_test cards drm "drm: /dev/dri/card1" env BGI_DEBUG=1 bgiprobe which
+        which_test cards-skip drm "drm: /dev/dri/card0: no " env BGI_DEBUG=1 bgiprobe which
+        which_test cards-named memory "drm: /dev/dri/card0: no " \
+            env BGI_DRM_DEVICE=/dev/dri/card0 BGI_FBDEV=/dev/null bgiprobe which ;;
     *) fail "$t" "unknown test" ;;
     esac
 done

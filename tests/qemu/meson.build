@@ -3,7 +3,11 @@
 # when qemu, busybox or the kernel package cannot be had.
 qemu_opt = get_option('qemu_tests')
 # Static guest programs cannot link the sanitizer runtimes: no qemu tests in sanitizer builds.
-if not qemu_opt.disabled() and host_machine.cpu_family() == 'x86_64' and host_machine.system() == 'linux' and get_option('b_sanitize') == 'none'
+# The guest is the host machine: x86_64 (qemu-system-x86_64 pc), or aarch64
+# (the cross build of .ci/cross/aarch64.txt, on qemu-system-aarch64 virt).
+qemu_configs = {'x86_64' : ['bochs', 'bochs800', 'virtio', 'vesa32', 'vesa24', 'vesa16'],
+                'aarch64' : ['arm64']}
+if not qemu_opt.disabled() and host_machine.cpu_family() in qemu_configs and host_machine.system() == 'linux' and get_option('b_sanitize') == 'none'
   # A fully static guest program: the static library and the static forms
   # of its dependencies (Debian ships libdrm.a, libevdev.a, libpng16.a, libz.a).
   probe_deps = [dependency('libpng', static : true), dependency('threads'),
@@ -36,7 +40,7 @@ if not qemu_opt.disabled() and host_machine.cpu_family() == 'x86_64' and host_ma
     dependencies : probe_deps,
     link_args : ['-static'])
   qemu_runner = find_program('run.py')
-  foreach cfg : ['bochs', 'bochs800', 'virtio', 'vesa32', 'vesa24', 'vesa16']
+  foreach cfg : qemu_configs[host_machine.cpu_family()]
     test('qemu-' + cfg, qemu_runner,
       args : ['--config', cfg, '--probe', bgiprobe, '--lab', labdemo, '--bgilab', bgilab_static,
               '--guest-script', files('guest.sh'),

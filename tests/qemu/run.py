@@ -60,6 +60,16 @@ CONFIGS = {
         # and the console tests of a user not in input, a second program, the exact restore
         tests="modes mode-choice mode-asked mode-big-1680x1050 mode-big-1600x1200 "
               "mode-big-1920x1080 ttyquit-drm second-drm second-fbdev exact-drm exact-fbdev"),
+    # arm64 (Raspberry Pi class) on qemu-system-aarch64 -M virt: virtio-gpu and a
+    # virtio keyboard; vgem loaded first is card0, a DRM device without mode
+    # setting (as the Pi's V3D render node), so the display is card1. The
+    # guest programs are the cross build's (aarch64, static); TCG is slow: one boot.
+    "arm64": dict(
+        arch="arm64", qemu=["-device", "virtio-gpu-pci", "-device", "virtio-keyboard-pci"],
+        append="", mods=["vgem", "virtio_pci", "virtio_gpu", "virtio_input"],
+        wait=["/dev/dri/card1", "/dev/fb0", "/dev/input/event0"], drm=1, card="/dev/dri/card1",
+        tests="cards show-auto show-drm show-fbdev restore-drm restore-fbdev lab-drm "
+              "labrestore-drm"),
     "virtio": dict(
         qemu=["-device", "virtio-gpu-pci"], append="", mods=["virtio_pci", "virtio_gpu"],
         wait=["/dev/dri/card0", "/dev/fb0"], drm=1,
@@ -95,17 +105,21 @@ def cache_dir():
     return d
 
 
-def fetch_kernel(script, cache):
+def fetch_deb(script, cache, arch, what="kernel"):
     # One download for all configurations run in parallel.
     with open(os.path.join(cache, ".lock"), "w") as lk:
         fcntl.flock(lk, fcntl.LOCK_EX)
-        p = subprocess.run(["sh", script, cache], stdout=subprocess.PIPE, text=True)
+        p = subprocess.run(["sh", script, cache, arch, what], stdout=subprocess.PIPE, text=True)
     if p.returncode == SKIP:
-        skip("Debian's kernel package (linux-image-amd64) cannot be had")
+        skip(f"Debian's {'kernel package (linux-image-' + arch + ')' if what == 'kernel' else 'busybox-static:' + arch} cannot be had")
     if p.returncode != 0:
-        log("fetch-kernel failed")
+        log(f"fetch-kernel {arch} {what} failed")
         sys.exit(1)
-    kdir = p.stdout.strip().splitlines()[-1]
+    return p.stdout.strip().splitlines()[-1]
+
+
+def fetch_kernel(script, cache, arch):
+    kdir = fetch_deb(script, cache, arch)
     vmlinuz = [f for f in os.listdir(os.path.join(kdir, "boot")) if f.startswith("vmlinuz-")]
     kver = vmlinuz[0][len("vmlinuz-"):]
     return os.path.join(kdir, "boot", vmlinuz[0]), os.path.join(kdir, "lib", "modules", kver)
@@ -169,7 +183,8 @@ def build_initramfs(out, cfg, probe, lab, bgilab, guest_script, busybox, moddir)
         shutil.copy(idx[m], os.path.join(st, "lib", "modules", m + ".ko"))
     with open(os.path.join(st, "etc", "probe.conf"), "w") as f:
         f.write(f"MODULES='{' '.join(mods)}'\nWAIT='{' '.join(cfg['wait'])}'\n")
-        f.write(f"DRM={cfg['drm']}\nTESTS='{cfg['tests']}'\n")
+        f.write(f"DRM={cfg['drm']}\nTESTS='{cfg['tests']}'\nCARD={cfg.get('card', '/dev/dri/card0')}\n")
+        f.write(f"SERIAL=/dev/{'ttyAMA0' if cfg.get('arch') == 'arm64' else 'ttyS0'}\n")
     with open(os.path.join(st, "etc", "passwd"), "w") as f:
         f.write("root:x:0:0::/:/bin/sh\nlab:x:1000:1000::/tmp:/bin/sh\n"
                 "bgilab:x:1001:1001::/:/bin/sh\n")
@@ -283,6 +298,27 @@ MOUSE_MOVES = [(40, 30), (-100, -50)]
 
 # ---------------------------------------------------------------- qemu
 
+def qemu_binary(cfg):
+    if cfg.get("arch") == "arm64":
+        return os.environ.get("BAREBGI_QEMU_ARM64", "qemu-system-aarch64")
+    return os.environ.get("BAREBGI_QEMU", "qemu-system-x86_64")
+
+
+def host_runner(path):
+    """How the host runs a guest program for the expected pictures: itself,
+    or through qemu-aarch64 user emulation when it is an aarch64 program on
+    another machine (the cross build's static guest programs)."""
+    with open(path, "rb") as f:
+        head = f.read(20)
+    aarch64 = head[:4] == b"\x7fELF" and int.from_bytes(head[18:20], "little") == 183
+    if not aarch64 or os.uname().machine == "aarch64":
+        return []
+    user = shutil.which("qemu-aarch64") or shutil.which("qemu-aarch64-static")
+    if not user:
+        skip("aarch64 guest programs need qemu-aarch64 (apt-get install qemu-user) on this host")
+    return [user]
+
+
 class VM:
     def __init__(self, out, kernel, initrd, cfg):
         self.out = out
@@ -294,9 +330,11 @@ class VM:
         for p in (self.ser_path, self.mon_path, self.qmp_path):
             if os.path.exists(p):
                 os.unlink(p)
-        append = "console=ttyS0 quiet loglevel=1 panic=-1 vt.global_cursor_default=0 " + cfg["append"]
-        cmd = [os.environ.get("BAREBGI_QEMU", "qemu-system-x86_64"),
-               "-nodefaults", "-no-user-config", "-machine", "pc", "-accel", "tcg",
+        arm = cfg.get("arch") == "arm64"
+        append = (f"console={'ttyAMA0' if arm else 'ttyS0'} quiet loglevel=1 panic=-1 "
+                  "vt.global_cursor_default=0 " + cfg["append"])
+        machine = ["-machine", "virt", "-cpu", "cortex-a57"] if arm else ["-machine", "pc"]
+        cmd = [qemu_binary(cfg)] + ["-nodefaults", "-no-user-config"] + machine + ["-accel", "tcg",
                "-m", "384", "-smp", "1", "-display", "none", "-no-reboot",
                "-kernel", kernel, "-initrd", initrd, "-append", append,
                "-chardev", f"socket,id=ser,path={self.ser_path},server=on,wait=on",
@@ -484,19 +522,25 @@ def main():
     if os.environ.get("BAREBGI_QEMU_TESTS"):  # while working on one test: only these
         cfg["tests"] = os.environ["BAREBGI_QEMU_TESTS"]
 
-    qemu = shutil.which(os.environ.get("BAREBGI_QEMU", "qemu-system-x86_64"))
+    arch = cfg.get("arch", "amd64")
+    qemu = shutil.which(qemu_binary(cfg))
     if not qemu:
-        skip("qemu-system-x86_64 not installed (apt-get install qemu-system-x86)")
-    busybox = shutil.which("busybox")
-    if busybox:
-        with open(busybox, "rb") as f:
-            if b"ld-linux" in f.read(8192):  # has an ELF interpreter: not static
-                busybox = None
-    if not busybox:
-        skip("a static busybox is needed (apt-get install busybox-static)")
+        skip(f"{qemu_binary(cfg)} not installed (apt-get install "
+             f"{'qemu-system-arm' if arch == 'arm64' else 'qemu-system-x86'})")
     if not shutil.which("cpio"):
         skip("cpio not installed")
-    kernel, moddir = fetch_kernel(args.fetch, cache_dir())
+    if arch == "amd64":
+        busybox = shutil.which("busybox")
+        if busybox:
+            with open(busybox, "rb") as f:
+                if b"ld-linux" in f.read(8192):  # has an ELF interpreter: not static
+                    busybox = None
+        if not busybox:
+            skip("a static busybox is needed (apt-get install busybox-static)")
+    else:  # the guest's own, unpacked from Debian's package like the kernel
+        busybox = os.path.join(fetch_deb(args.fetch, cache_dir(), arch, "busybox"), "bin", "busybox")
+    kernel, moddir = fetch_kernel(args.fetch, cache_dir(), arch)
+    run_probe, run_lab = host_runner(args.probe) + [args.probe], host_runner(args.lab) + [args.lab]
 
     out = args.out
     os.makedirs(out, exist_ok=True)
@@ -510,7 +554,7 @@ def main():
     def expect(step):
         if step not in expected:
             p = os.path.join(out, f"expect-{step}.ppm")
-            subprocess.run([args.probe, "expect", step, p], check=True,
+            subprocess.run(run_probe + ["expect", step, p], check=True,
                            env=dict(os.environ, BGI_BACKEND="memory"))
             expected[step] = p
         return expected[step]
@@ -519,7 +563,7 @@ def main():
         key = "lab-" + step
         if key not in expected:
             p = os.path.join(out, f"expect-lab-{step}.ppm")
-            subprocess.run([args.lab, "upto", step], check=False, stdin=subprocess.DEVNULL,
+            subprocess.run(run_lab + ["upto", step], check=False, stdin=subprocess.DEVNULL,
                            stdout=subprocess.DEVNULL,
                            env=dict(os.environ, BGI_BACKEND="memory", BGI_SNAPSHOT=p))
             expected[key] = p
@@ -563,7 +607,7 @@ def main():
 
     def lab_hash():
         if "hash" not in expected:
-            p = subprocess.run([args.lab, "hash"], check=True, stdin=subprocess.DEVNULL,
+            p = subprocess.run(run_lab + ["hash"], check=True, stdin=subprocess.DEVNULL,
                                stdout=subprocess.PIPE, text=True,
                                env=dict(os.environ, BGI_BACKEND="memory"))
             expected["hash"] = [w for w in p.stdout.split("\n") if w.startswith("@@HASH")][0]
@@ -681,7 +725,7 @@ def main():
                 got = (int(words[2]), int(words[3]))
                 result(got == MOUSE_START, f"mouse-{be}-start", f"mousex/y {got}, want {MOUSE_START}")
                 shape = [r.rstrip("\n")[:-1] for r in subprocess.run(
-                    [args.probe, "cursorshape"], check=True, stdout=subprocess.PIPE,
+                    run_probe + ["cursorshape"], check=True, stdout=subprocess.PIPE,
                     text=True).stdout.splitlines()]
                 x, y = MOUSE_START
                 for n, (dx, dy) in enumerate(MOUSE_MOVES):
@@ -730,7 +774,7 @@ def check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result
             ok, msg = False, f"backend says {geo}, screen is {w}x{h}; " + msg
         want_backend = {"drm": "drm", "drm1": "drm", "fbdev": "fbdev"}.get(parts[0])
         if parts[0] == "auto":
-            want_backend = "drm" if config in ("bochs", "virtio") else "fbdev"
+            want_backend = "drm" if config in ("bochs", "virtio", "arm64") else "fbdev"
         if want_backend and backend != want_backend:
             ok, msg = False, f"backend {backend}, want {want_backend}; " + msg
         result(ok, f"screen-{name}", f"[{backend} {fmt}] {msg}")

@@ -621,7 +621,9 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
             refresh_pairs(cv);
     }
     const bgi_v16 *planes = (const bgi_v16 *)(const void *)cv->planes;
-    const bool direct = s == 1 && bpp != 3;
+    /* in place only where every row start is aligned for its pixel type
+     * (real framebuffers are; a test's odd pitch is not) */
+    const bool direct = s == 1 && bpp != 3 && (uintptr_t)dst % bpp == 0 && cv->dst.pitch % bpp == 0;
     for (int y = r.y0; y <= r.y1; y++) {
         if (fast) {
             fast(cv->row, bgi_canvas_row8(page, y) + r.x0, n, cv->dlut, cv->pairs);

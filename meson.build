@@ -42,7 +42,7 @@ conf.set10('BAREBGI_HAVE_EVDEV', evdev_dep.found())
 conf.set10('BAREBGI_HAVE_TERM', chafa_dep.found())
 configure_file(output : 'config.h', configuration : conf)
 config_inc = include_directories('.')
-public_inc = include_directories('include')
+public_inc = include_directories('include', 'include/turboc')
 
 # ---- library ----
 # Each room's meson.build appends its files to these lists.
@@ -76,14 +76,27 @@ barebgi_static_dep = declare_dependency(link_with : libbarebgi.get_static_lib(),
 # In-tree users that need internal headers (tests, lab) link the static library.
 internal_inc = include_directories('src')
 
-install_headers('include/graphics.h', 'include/conio.h', 'include/dos.h', 'include/barebgi.h')
+install_headers('include/graphics.h', 'include/conio.h', 'include/dos.h', 'include/barebgi.h',
+  'include/turboc.h')
+# Turbo C++'s and Turbo C's headers that Linux does not have (iostream.h,
+# bios.h, ...): in their own directory, on pkg-config's include path; and
+# bgicc's dialect directory (a <stdlib.h> with max/min), on bgicc's only.
+install_headers('include/turboc/iostream.h', 'include/turboc/fstream.h',
+  'include/turboc/iomanip.h', 'include/turboc/process.h', 'include/turboc/alloc.h',
+  'include/turboc/bios.h', 'include/turboc/mem.h', 'include/turboc/winbgim.h',
+  subdir : 'barebgi/turboc')
+install_headers('include/dialect/stdlib.h', subdir : 'barebgi/dialect')
 
 pkg = import('pkgconfig')
 pkg.generate(libbarebgi.get_shared_lib(),
   name : 'barebgi',
   description : 'Borland BGI graphics (graphics.h, conio.h, dos.h) for the bare Linux console',
   # Lab programs use <math.h> without asking for -lm, as Turbo C needed nothing.
-  libraries : ['-lm'])
+  libraries : ['-lm'],
+  subdirs : ['.', 'barebgi/turboc'])
+
+# ---- bgicc, the lab's compile-and-run ----
+subdir('src/bgicc')
 
 # ---- the lab and bgilab ----
 subdir('src/lab')

@@ -9,6 +9,8 @@
 #ifndef BAREBGI_CONIO_H
 #define BAREBGI_CONIO_H
 
+#include "turboc.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -28,15 +30,57 @@ int getche(void);
 int kbhit(void);
 /* ungetch - pushes one key back; returns it, or -1 (EOF) if the queue is full. */
 int ungetch(int ch);
+/* clrscr - clears the text window and puts the cursor at its top left. */
 void clrscr(void);
+/* clreol - clears from the cursor to the end of its line in the window. */
 void clreol(void);
-/* gotoxy - 1-based column and row of the text cursor. */
+/* delline - deletes the cursor's line, the lines below in the window move
+ * up and an empty one appears at the bottom; insline - the reverse. */
+void delline(void);
+void insline(void);
+/* gotoxy - 1-based column and row of the text cursor, in the window;
+ * outside the window it is ignored, as Borland's. */
 void gotoxy(int x, int y);
+/* wherex, wherey - the cursor, relative to the window. */
 int wherex(void);
 int wherey(void);
+/* window - the text window, 1-based screen columns and rows inclusive;
+ * text wraps and scrolls inside it. Invalid rectangles are ignored. */
+void window(int left, int top, int right, int bottom);
 void textcolor(int newcolor);
 void textbackground(int newcolor);
+/* textattr - foreground in bits 0..3, background in bits 4..6, BLINK bit 7. */
 void textattr(int newattr);
+/* textmode - Turbo C's text modes; the window becomes the whole screen,
+ * attributes normal, the screen is cleared. In graphics mode it leaves it
+ * (restorecrtmode). Only the 80-column colour screen exists here: the
+ * other modes are accepted as C80 (noted at debug level). */
+enum text_modes { LASTMODE = -1, BW40 = 0, C40 = 1, BW80 = 2, C80 = 3, MONO = 7, C4350 = 64 };
+void textmode(int newmode);
+/* _setcursortype - hide or show the text cursor on a terminal. */
+#define _NOCURSOR 0
+#define _SOLIDCURSOR 1
+#define _NORMALCURSOR 2
+void _setcursortype(int cur_t);
+/* gettextinfo - the window, attribute, screen size and cursor. */
+struct text_info {
+    unsigned char winleft, wintop, winright, winbottom;
+    unsigned char attribute, normattr;
+    unsigned char currmode;
+    unsigned char screenheight, screenwidth;
+    unsigned char curx, cury;
+};
+void gettextinfo(struct text_info *r);
+/* cgets - str[0] is the most characters to read; reads a line with echo
+ * (Backspace edits), stores its length in str[1] and the text from str[2]
+ * (NUL-terminated); returns &str[2]. */
+char *cgets(char *str);
+/* cscanf - scanf on what is typed at the console, with echo. */
+int cscanf(const char *format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(scanf, 1, 2)))
+#endif
+    ;
 void highvideo(void);
 void lowvideo(void);
 void normvideo(void);

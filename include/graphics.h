@@ -16,6 +16,8 @@
 #ifndef BAREBGI_GRAPHICS_H
 #define BAREBGI_GRAPHICS_H
 
+#include "turboc.h" /* far/near/huge, itoa & co, void main (see there) */
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -90,6 +92,9 @@ enum EGA_colors {
 /* True colour: the top byte is exactly the flag (a negative int is an index,
  * masked to the mode's colours as Borland does: -1 is getmaxcolor()). */
 #define IS_RGB_COLOR(v) ((((unsigned)(v)) >> 24) == (BAREBGI_RGB_FLAG >> 24))
+#ifndef RGB
+#define RGB(r, g, b) COLOR(r, g, b) /* WinBGIm's RGB is also a colour value */
+#endif
 #define RED_VALUE(v) (((v) >> 16) & 0xff)
 #define GREEN_VALUE(v) (((v) >> 8) & 0xff)
 #define BLUE_VALUE(v) ((v) & 0xff)
@@ -213,14 +218,46 @@ void _graphfreemem(void *ptr, unsigned size);
 
 /*
  * initwindow - WinBGIm: graphics of width x height pixels, 16 colours (plus
- * COLOR()). title, left, top, dbflag and closeflag are accepted and ignored.
- * Returns the window number (0), or -1 with graphresult set.
+ * COLOR()). title, left, top, dbflag and closeflag are accepted and ignored
+ * (one full-screen "window"); as in WinBGIm they may be left out:
+ * initwindow(640, 480) is the usual call, in C (a macro counts the
+ * arguments; C99 or GNU C, strict C89 must give all 7) and in C++ (default
+ * arguments). Returns the window number (0), or -1 with graphresult set.
  */
+#ifdef __cplusplus
+int initwindow(int width, int height, const char *title = "Windows BGI", int left = 0,
+               int top = 0, int dbflag = 0, int closeflag = 1);
+#else
 int initwindow(int width, int height, const char *title, int left, int top, int dbflag,
                int closeflag);
+#if (defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L) || \
+    (defined(__GNUC__) && !defined(__STRICT_ANSI__))
+#define BAREBGI_IW_PICK(a1, a2, a3, a4, a5, a6, a7, name, ...) name
+#define initwindow(...) \
+    BAREBGI_IW_PICK(__VA_ARGS__, BAREBGI_IW7, BAREBGI_IW6, BAREBGI_IW5, BAREBGI_IW4, \
+                    BAREBGI_IW3, BAREBGI_IW2, BAREBGI_IW1, BAREBGI_IW0)(__VA_ARGS__)
+/* one argument is not WinBGIm's either: the height is missing */
+#define BAREBGI_IW1(w) (initwindow)(w, -1, "Windows BGI", 0, 0, 0, 1)
+#define BAREBGI_IW2(w, h) (initwindow)(w, h, "Windows BGI", 0, 0, 0, 1)
+#define BAREBGI_IW3(w, h, t) (initwindow)(w, h, t, 0, 0, 0, 1)
+#define BAREBGI_IW4(w, h, t, l) (initwindow)(w, h, t, l, 0, 0, 1)
+#define BAREBGI_IW5(w, h, t, l, u) (initwindow)(w, h, t, l, u, 0, 1)
+#define BAREBGI_IW6(w, h, t, l, u, d) (initwindow)(w, h, t, l, u, d, 1)
+#define BAREBGI_IW7(w, h, t, l, u, d, c) (initwindow)(w, h, t, l, u, d, c)
+#endif
+#endif
+/* closewindow - closes the window (closegraph); another id than 0: nothing, grError. */
 void closewindow(int id);
 int getwindowwidth(void);
 int getwindowheight(void);
+/* getmaxwidth, getmaxheight - the largest window: the display's size
+ * (BGI_SIZE or 640x480 on the memory backend). Opens nothing. */
+int getmaxwidth(void);
+int getmaxheight(void);
+/* getcurrentwindow - 0 while the window is open, -1 otherwise. */
+int getcurrentwindow(void);
+/* setcurrentwindow - only window 0 exists: another id sets grError. */
+void setcurrentwindow(int window);
 
 /* ==== screen geometry ==== */
 int getmaxx(void);
@@ -358,6 +395,24 @@ void readimagefile(const char *filename, int left, int top, int right, int botto
 void writeimagefile(const char *filename, int left, int top, int right, int bottom, int active, void *hwnd);
 #endif
 
+/* converttorgb - WinBGIm: the COLOR(r,g,b) a colour value shows: a palette
+ * index through the current palette, a COLOR() as it is. */
+int converttorgb(int color);
+
+/* ==== WinBGIm keys: getch() gives 0 and then one of these ====
+ * Enumerators, so that a program's own later #define KEY_UP still works.
+ * Not with <linux/input.h> included first (its KEY_* are evdev's codes);
+ * define BAREBGI_NO_WINBGIM_KEYS to leave them out (a program with an
+ * enum of its own of these names, e.g. bgilab). */
+#if !defined(_INPUT_EVENT_CODES_H) && !defined(BAREBGI_NO_WINBGIM_KEYS)
+enum winbgim_keys {
+    KEY_HOME = 71, KEY_UP = 72, KEY_PGUP = 73, KEY_LEFT = 75, KEY_CENTER = 76, KEY_RIGHT = 77,
+    KEY_END = 79, KEY_DOWN = 80, KEY_PGDN = 81, KEY_INSERT = 82, KEY_DELETE = 83, KEY_F1 = 59,
+    KEY_F2 = 60, KEY_F3 = 61, KEY_F4 = 62, KEY_F5 = 63, KEY_F6 = 64, KEY_F7 = 65, KEY_F8 = 66,
+    KEY_F9 = 67, KEY_F10 = 68, KEY_F11 = 133, KEY_F12 = 134
+};
+#endif
+
 /* ==== WinBGIm mouse (evdev pointers; without one nothing is ever clicked) ==== */
 #define WM_MOUSEMOVE 0x0200
 #define WM_LBUTTONDOWN 0x0201
@@ -386,6 +441,8 @@ void bgi_randomize(void);
 
 #ifdef __cplusplus
 }
+/* WinBGIm's C++ form: the position by reference. */
+inline void getmouseclick(int kind, int &x, int &y) { getmouseclick(kind, &x, &y); }
 #endif
 
 /*

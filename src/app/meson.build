@@ -1,10 +1,13 @@
 # bgilab: the lab's command line and kiosk.
 # bgilab_sources: also built statically for the qemu tests (tests/qemu/meson.build).
+# play.h has KEY_* of its own: not graphics.h's WinBGIm ones
+bgilab_c_args = ['-DBAREBGI_NO_WINBGIM_KEYS']
 bgilab_sources = files('main.c', 'cli.c', 'render.c', 'play.c', 'kiosk.c',
   'check.c', 'check_spec.c', 'check_run.c', 'check_pic.c', 'check_class.c',
   'screen.c', 'report.c', 'ui.c')
 bgilab_sources += files('args.c')
 bgilab = executable('bgilab', bgilab_sources,
+  c_args : bgilab_c_args,
   include_directories : [lab_inc],
   link_with : liblab,
   dependencies : [barebgi_dep, m_dep],

@@ -88,6 +88,11 @@ static inline void bgi_drawn(struct bgi *g)
         bgi_drawn_slow(g);
 }
 
+/* keys.c: the bytes pushed back for getch (ungetch's one, or the one or
+ * two bioskey(1) looked at) and pushing some back (at most two in all). */
+int bgi_getch_pushed(struct bgi *g, int bytes[2]);
+void bgi_getch_push(struct bgi *g, const int *bytes, int n);
+
 /* palette.c */
 void bgi_palette_reset(struct bgi *g);
 const uint32_t *bgi_palette_lut(struct bgi *g);

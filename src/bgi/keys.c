@@ -131,22 +131,41 @@ static int next_key(struct bgi *g, bgi_input *in)
     }
 }
 
-static int pushed_back = -1; /* ungetch holds one key, as Borland's did */
+/* ungetch holds one key, as Borland's did; bioskey(1) puts back the two
+ * bytes of an extended key it looked at. */
+static int pushed[2];
+static int npushed;
 
 BGI_EXPORT int bgi_ungetch(struct bgi *g, int ch)
 {
     (void)g;
-    if (pushed_back >= 0 || ch < 0)
+    if (npushed > 0 || ch < 0)
         return -1;
-    pushed_back = ch & 0xff;
-    return pushed_back;
+    pushed[npushed++] = ch & 0xff;
+    return ch & 0xff;
+}
+
+int bgi_getch_pushed(struct bgi *g, int bytes[2])
+{
+    (void)g;
+    for (int i = 0; i < npushed; i++)
+        bytes[i] = pushed[i];
+    return npushed;
+}
+
+void bgi_getch_push(struct bgi *g, const int *bytes, int n)
+{
+    (void)g;
+    for (int i = 0; i < n && npushed < 2; i++)
+        pushed[npushed++] = bytes[i] & 0xff;
 }
 
 BGI_EXPORT int bgi_getch(struct bgi *g)
 {
-    if (pushed_back >= 0) {
-        int c = pushed_back;
-        pushed_back = -1;
+    if (npushed > 0) {
+        int c = pushed[0];
+        pushed[0] = pushed[1];
+        npushed--;
         return c;
     }
     /* the scan code of an extended key read in text mode comes next, even
@@ -173,7 +192,7 @@ BGI_EXPORT int bgi_kbhit(struct bgi *g)
     if (g->textlayer_on)
         fflush(stdout);
     bgi_present(g, false);
-    if (pushed_back >= 0 || !bgi_keyq_empty(&tty_q)) /* the scan code of a text-mode getch waits */
+    if (npushed > 0 || !bgi_keyq_empty(&tty_q)) /* the scan code of a text-mode getch waits */
         return 1;
     if (!g->opened && isatty(0) && !getenv("BGI_INPUT")) {
         fflush(stdout); /* the prompt of a text-mode kbhit loop */

@@ -47,15 +47,6 @@ BGI_EXPORT unsigned setgraphbufsize(unsigned size)
 BGI_EXPORT void *_graphgetmem(unsigned size) { return malloc(size); }
 BGI_EXPORT void _graphfreemem(void *p, unsigned size) { (void)size; free(p); }
 
-BGI_EXPORT int initwindow(int w, int h, const char *title, int left, int top, int dbflag, int closeflag)
-{
-    (void)title; (void)left; (void)top; (void)dbflag; (void)closeflag;
-    return bgi_initwindow(G, w, h);
-}
-BGI_EXPORT void closewindow(int id) { (void)id; bgi_closegraph(G); }
-BGI_EXPORT int getwindowwidth(void) { return bgi_getmaxx(G) + 1; }
-BGI_EXPORT int getwindowheight(void) { return bgi_getmaxy(G) + 1; }
-
 BGI_EXPORT int getmaxx(void) { return bgi_getmaxx(G); }
 BGI_EXPORT int getmaxy(void) { return bgi_getmaxy(G); }
 BGI_EXPORT int getmaxcolor(void) { return bgi_getmaxcolor(G); }

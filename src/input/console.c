@@ -162,6 +162,62 @@ void bgi_input_registermousehandler(bgi_input *in, int kind, void (*handler)(int
         bgi_mouse_sethandler(m, kind, handler);
 }
 
+bool bgi_input_mouse_present(bgi_input *in)
+{
+    bgi_mouse *m = mouse_of(in);
+    if (!m)
+        return false;
+    pthread_mutex_lock(&m->lock);
+    bool r = m->present;
+    pthread_mutex_unlock(&m->lock);
+    return r;
+}
+
+unsigned bgi_input_mouse_buttons(bgi_input *in)
+{
+    bgi_mouse *m = mouse_of(in);
+    if (!m)
+        return 0;
+    pthread_mutex_lock(&m->lock);
+    unsigned r = m->buttons;
+    pthread_mutex_unlock(&m->lock);
+    return r;
+}
+
+void bgi_input_mouse_reset(bgi_input *in)
+{
+    bgi_mouse *m = mouse_of(in);
+    if (m)
+        bgi_mouse_reset(m);
+}
+
+void bgi_input_mouse_show(bgi_input *in, bool shown)
+{
+    bgi_mouse *m = mouse_of(in);
+    if (!m)
+        return;
+    pthread_mutex_lock(&m->lock);
+    if (m->hidden == shown) {
+        m->hidden = !shown;
+        m->serial++;
+    }
+    pthread_mutex_unlock(&m->lock);
+}
+
+void bgi_input_mouse_warp(bgi_input *in, int x, int y)
+{
+    bgi_mouse *m = mouse_of(in);
+    if (m)
+        bgi_mouse_warp(m, x, y);
+}
+
+void bgi_input_mouse_limits(bgi_input *in, int axis, int lo, int hi)
+{
+    bgi_mouse *m = mouse_of(in);
+    if (m)
+        bgi_mouse_set_limits(m, axis, lo, hi);
+}
+
 bool bgi_input_cursor(bgi_input *in, int *x, int *y, unsigned *serial)
 {
     bgi_input_priv *p = in->priv;
@@ -171,7 +227,7 @@ bool bgi_input_cursor(bgi_input *in, int *x, int *y, unsigned *serial)
         return false;
     }
     pthread_mutex_lock(&p->mouse.lock);
-    bool shown = p->mouse.present;
+    bool shown = p->mouse.present && !p->mouse.hidden;
     int cx = (int)p->mouse.fx, cy = (int)p->mouse.fy;
     unsigned s = p->mouse.serial;
     p->cursor_seen = s;

@@ -147,4 +147,18 @@ void bgi_input_clearmouseclick(bgi_input *in, int kind);
  * (getch, kbhit, delay: whatever polls), never from a signal or thread. */
 void bgi_input_registermousehandler(bgi_input *in, int kind, void (*handler)(int x, int y));
 
+/* ---- for the BGI room: the DOS mouse driver (dos.h int86, INT 33h) ---- */
+/* True when a pointer device is open. */
+bool bgi_input_mouse_present(bgi_input *in);
+/* Buttons held: bit 0 left, 1 right, 2 middle. */
+unsigned bgi_input_mouse_buttons(bgi_input *in);
+/* Function 0: limits to the whole screen, pointer to its centre, cursor hidden. */
+void bgi_input_mouse_reset(bgi_input *in);
+/* Functions 1 and 2: the cursor shown or hidden. */
+void bgi_input_mouse_show(bgi_input *in, bool shown);
+/* Function 4: the pointer to (x, y), kept inside the limits. */
+void bgi_input_mouse_warp(bgi_input *in, int x, int y);
+/* Functions 7 (axis 0) and 8 (axis 1): the range the pointer stays in. */
+void bgi_input_mouse_limits(bgi_input *in, int axis, int lo, int hi);
+
 #endif

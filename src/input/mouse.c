@@ -14,6 +14,8 @@ void bgi_mouse_init(bgi_mouse *m)
     m->h = 480;
     m->fx = 320;
     m->fy = 240;
+    m->lim[0][1] = 639;
+    m->lim[1][1] = 479;
 }
 
 void bgi_mouse_fini(bgi_mouse *m) { pthread_mutex_destroy(&m->lock); }
@@ -30,6 +32,9 @@ void bgi_mouse_set_screen(bgi_mouse *m, int w, int h)
     pthread_mutex_lock(&m->lock);
     m->w = w;
     m->h = h;
+    m->lim[0][0] = m->lim[1][0] = 0;
+    m->lim[0][1] = w - 1;
+    m->lim[1][1] = h - 1;
     m->fx = m->fx > w - 1 ? w - 1 : m->fx;
     m->fy = m->fy > h - 1 ? h - 1 : m->fy;
     m->serial++;
@@ -63,8 +68,8 @@ void bgi_mouse_motion_rel(bgi_mouse *m, int dx, int dy)
 {
     pthread_mutex_lock(&m->lock);
     double nx = m->fx + dx, ny = m->fy + dy;
-    m->fx = nx < 0 ? 0 : nx > m->w - 1 ? m->w - 1 : nx;
-    m->fy = ny < 0 ? 0 : ny > m->h - 1 ? m->h - 1 : ny;
+    m->fx = nx < m->lim[0][0] ? m->lim[0][0] : nx > m->lim[0][1] ? m->lim[0][1] : nx;
+    m->fy = ny < m->lim[1][0] ? m->lim[1][0] : ny > m->lim[1][1] ? m->lim[1][1] : ny;
     m->serial++;
     record(m, MOVE);
     pthread_mutex_unlock(&m->lock);
@@ -76,6 +81,8 @@ void bgi_mouse_motion_abs(bgi_mouse *m, int axis, int value, int min, int max)
     int span = axis ? m->h - 1 : m->w - 1;
     double v = max > min ? (double)(value - min) * span / (max - min) : 0;
     v = v < 0 ? 0 : v > span ? span : v;
+    int a = axis ? 1 : 0;
+    v = v < m->lim[a][0] ? m->lim[a][0] : v > m->lim[a][1] ? m->lim[a][1] : v;
     if (axis)
         m->fy = v;
     else
@@ -91,6 +98,10 @@ void bgi_mouse_button(bgi_mouse *m, int button, bool down, uint64_t ms)
     if (button < 0 || button > 2)
         return;
     pthread_mutex_lock(&m->lock);
+    if (down)
+        m->buttons |= 1u << button;
+    else
+        m->buttons &= ~(1u << button);
     if (down) {
         record(m, base[button]);
         /* a second press soon after the first: also a double click */
@@ -103,6 +114,49 @@ void bgi_mouse_button(bgi_mouse *m, int button, bool down, uint64_t ms)
     } else {
         record(m, base[button] + 1);
     }
+    pthread_mutex_unlock(&m->lock);
+}
+
+void bgi_mouse_warp(bgi_mouse *m, int x, int y)
+{
+    pthread_mutex_lock(&m->lock);
+    m->fx = x < m->lim[0][0] ? m->lim[0][0] : x > m->lim[0][1] ? m->lim[0][1] : x;
+    m->fy = y < m->lim[1][0] ? m->lim[1][0] : y > m->lim[1][1] ? m->lim[1][1] : y;
+    m->serial++;
+    record(m, MOVE);
+    pthread_mutex_unlock(&m->lock);
+}
+
+void bgi_mouse_set_limits(bgi_mouse *m, int axis, int lo, int hi)
+{
+    int a = axis ? 1 : 0;
+    if (lo > hi) {
+        int t = lo;
+        lo = hi;
+        hi = t;
+    }
+    pthread_mutex_lock(&m->lock);
+    int top = (a ? m->h : m->w) - 1;
+    lo = lo < 0 ? 0 : lo > top ? top : lo;
+    hi = hi < 0 ? 0 : hi > top ? top : hi;
+    m->lim[a][0] = lo;
+    m->lim[a][1] = hi;
+    double *f = a ? &m->fy : &m->fx;
+    *f = *f < lo ? lo : *f > hi ? hi : *f;
+    m->serial++;
+    pthread_mutex_unlock(&m->lock);
+}
+
+void bgi_mouse_reset(bgi_mouse *m)
+{
+    pthread_mutex_lock(&m->lock);
+    m->lim[0][0] = m->lim[1][0] = 0;
+    m->lim[0][1] = m->w - 1;
+    m->lim[1][1] = m->h - 1;
+    m->fx = m->w / 2;
+    m->fy = m->h / 2;
+    m->hidden = true;
+    m->serial++;
     pthread_mutex_unlock(&m->lock);
 }
 

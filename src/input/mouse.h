@@ -34,6 +34,12 @@ typedef struct bgi_mouse {
     int due_head, due_n;
     void (*handler[BGI_MOUSE_KINDS])(int x, int y);
     uint64_t last_down_ms[3];
+    /* The DOS mouse driver's view (dos.h int86, INT 33h): buttons held
+     * (bit 0 left, 1 right, 2 middle), the cursor hidden by function 2
+     * or reset, and the box the pointer is kept in (functions 7 and 8). */
+    unsigned buttons;
+    bool hidden;
+    int lim[2][2]; /* [axis][0 low, 1 high], inside the screen */
 } bgi_mouse;
 
 void bgi_mouse_init(bgi_mouse *m);
@@ -45,6 +51,14 @@ void bgi_mouse_set_screen(bgi_mouse *m, int w, int h);
 void bgi_mouse_motion_rel(bgi_mouse *m, int dx, int dy);
 void bgi_mouse_motion_abs(bgi_mouse *m, int axis, int value, int min, int max);
 void bgi_mouse_button(bgi_mouse *m, int button, bool down, uint64_t ms);
+
+/* INT 33h: moves the pointer (clamped to the limits, a motion event);
+ * sets the limits of one axis (0 x, 1 y; swapped when lo > hi, clipped to
+ * the screen; the pointer moves inside); the whole screen again, and
+ * the cursor hidden, as the driver's reset does. */
+void bgi_mouse_warp(bgi_mouse *m, int x, int y);
+void bgi_mouse_set_limits(bgi_mouse *m, int axis, int lo, int hi);
+void bgi_mouse_reset(bgi_mouse *m);
 
 /* On the program's thread: runs the handlers owed a call. */
 void bgi_mouse_dispatch(bgi_mouse *m);

@@ -17,6 +17,8 @@ void bgi_textlayer_init(bgi_textlayer *t, const bgi_textlayer_host *host, int w,
     t->rows = h / CH > 0 ? h / CH : 1;
     t->fg = 7; /* LIGHTGRAY on BLACK, as DOS started */
     t->bg = 0;
+    t->wr = t->cols - 1;
+    t->wb = t->rows - 1;
 }
 
 static bgi_canvas *page(bgi_textlayer *t) { return t->host.page ? t->host.page(t->host.ctx) : NULL; }
@@ -48,23 +50,40 @@ static void glyph(bgi_textlayer *t, bgi_canvas *c, unsigned char ch)
     bgi_canvas_damage(c, px, py, px + CW - 1, py + CH - 1);
 }
 
-/* Moves the screen's text rows up by one, the last row in the background. */
-static void scroll(bgi_textlayer *t, bgi_canvas *c)
+static unsigned char *row(bgi_canvas *c, int y) { return bgi_canvas_row_bytes(c, y); }
+
+/* Moves the window's text rows from..to (cells) by one: up (dir 1, row
+ * `to` cleared) or down (dir -1, row `from` cleared). */
+static void shift_rows(bgi_textlayer *t, bgi_canvas *c, int from, int to, int dir)
 {
-    int h = t->rows * CH < c->h ? t->rows * CH : c->h;
-    for (int y = 0; y + CH < h; y++)
-        memmove(bgi_canvas_row_bytes(c, y), bgi_canvas_row_bytes(c, y + CH), (size_t)c->w * bgi_canvas_cell_size(c));
-    fill(c, 0, h - CH, c->w - 1, h - 1, (bgi_cell)t->bg);
-    bgi_canvas_damage(c, 0, 0, c->w - 1, h - 1);
+    int x0 = t->wl * CW, x1 = (t->wr + 1) * CW - 1;
+    if (x1 >= c->w)
+        x1 = c->w - 1;
+    int y0 = from * CH, y1 = (to + 1) * CH - 1;
+    if (y1 >= c->h)
+        y1 = c->h - 1;
+    if (x0 > x1 || y0 > y1)
+        return;
+    size_t cs = bgi_canvas_cell_size(c), n = (size_t)(x1 - x0 + 1) * cs;
+    if (dir > 0) {
+        for (int y = y0; y + CH <= y1; y++)
+            memmove(row(c, y) + (size_t)x0 * cs, row(c, y + CH) + (size_t)x0 * cs, n);
+        fill(c, x0, y1 - CH + 1 > y0 ? y1 - CH + 1 : y0, x1, y1, (bgi_cell)t->bg);
+    } else {
+        for (int y = y1; y - CH >= y0; y--)
+            memmove(row(c, y) + (size_t)x0 * cs, row(c, y - CH) + (size_t)x0 * cs, n);
+        fill(c, x0, y0, x1, y0 + CH - 1 < y1 ? y0 + CH - 1 : y1, (bgi_cell)t->bg);
+    }
+    bgi_canvas_damage(c, x0, y0, x1, y1);
 }
 
 static void newline(bgi_textlayer *t, bgi_canvas *c)
 {
-    t->x = 0;
-    if (++t->y >= t->rows) {
-        t->y = t->rows - 1;
+    t->x = t->wl;
+    if (++t->y > t->wb) {
+        t->y = t->wb;
         if (c)
-            scroll(t, c);
+            shift_rows(t, c, t->wt, t->wb, 1);
     }
 }
 
@@ -75,18 +94,18 @@ void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n)
         unsigned char ch = (unsigned char)s[i];
         switch (ch) {
         case '\n': newline(t, c); continue;
-        case '\r': t->x = 0; continue;
-        case '\b': if (t->x > 0) t->x--; continue;
+        case '\r': t->x = t->wl; continue;
+        case '\b': if (t->x > t->wl) t->x--; continue;
         case '\a': continue;
         case '\t':
             do
                 bgi_textlayer_write(t, " ", 1);
-            while (t->x % 8 != 0);
+            while ((t->x - t->wl) % 8 != 0 && t->x != t->wl);
             continue;
         }
         if (c)
             glyph(t, c, ch);
-        if (++t->x >= t->cols)
+        if (++t->x > t->wr)
             newline(t, c);
     }
     if (c && n && t->host.drawn)
@@ -97,11 +116,12 @@ void bgi_textlayer_clrscr(bgi_textlayer *t)
 {
     bgi_canvas *c = page(t);
     if (c) {
-        fill(c, 0, 0, c->w - 1, c->h - 1, (bgi_cell)t->bg);
+        fill(c, t->wl * CW, t->wt * CH, (t->wr + 1) * CW - 1, (t->wb + 1) * CH - 1, (bgi_cell)t->bg);
         if (t->host.drawn)
             t->host.drawn(t->host.ctx);
     }
-    t->x = t->y = 0;
+    t->x = t->wl;
+    t->y = t->wt;
 }
 
 void bgi_textlayer_clreol(bgi_textlayer *t)
@@ -109,21 +129,54 @@ void bgi_textlayer_clreol(bgi_textlayer *t)
     bgi_canvas *c = page(t);
     if (!c)
         return;
-    fill(c, t->x * CW, t->y * CH, c->w - 1, t->y * CH + CH - 1, (bgi_cell)t->bg);
+    fill(c, t->x * CW, t->y * CH, (t->wr + 1) * CW - 1, t->y * CH + CH - 1, (bgi_cell)t->bg);
     if (t->host.drawn)
         t->host.drawn(t->host.ctx);
 }
 
 void bgi_textlayer_gotoxy(bgi_textlayer *t, int x, int y)
 {
-    if (x < 1 || y < 1 || x > t->cols || y > t->rows)
+    if (x < 1 || y < 1 || x > t->wr - t->wl + 1 || y > t->wb - t->wt + 1)
         return; /* as Turbo C: a position outside the window is ignored */
-    t->x = x - 1;
-    t->y = y - 1;
+    t->x = t->wl + x - 1;
+    t->y = t->wt + y - 1;
 }
 
-int bgi_textlayer_wherex(const bgi_textlayer *t) { return t->x + 1; }
-int bgi_textlayer_wherey(const bgi_textlayer *t) { return t->y + 1; }
+int bgi_textlayer_wherex(const bgi_textlayer *t) { return t->x - t->wl + 1; }
+int bgi_textlayer_wherey(const bgi_textlayer *t) { return t->y - t->wt + 1; }
+
+bool bgi_textlayer_window(bgi_textlayer *t, int left, int top, int right, int bottom)
+{
+    if (left < 1 || top < 1 || right > t->cols || bottom > t->rows || left > right || top > bottom)
+        return false;
+    t->wl = left - 1;
+    t->wt = top - 1;
+    t->wr = right - 1;
+    t->wb = bottom - 1;
+    t->x = t->wl;
+    t->y = t->wt;
+    return true;
+}
+
+void bgi_textlayer_delline(bgi_textlayer *t)
+{
+    bgi_canvas *c = page(t);
+    if (!c)
+        return;
+    shift_rows(t, c, t->y, t->wb, 1);
+    if (t->host.drawn)
+        t->host.drawn(t->host.ctx);
+}
+
+void bgi_textlayer_insline(bgi_textlayer *t)
+{
+    bgi_canvas *c = page(t);
+    if (!c)
+        return;
+    shift_rows(t, c, t->y, t->wb, -1);
+    if (t->host.drawn)
+        t->host.drawn(t->host.ctx);
+}
 void bgi_textlayer_textcolor(bgi_textlayer *t, int color) { t->fg = color & 0x0f; } /* BLINK: none */
 void bgi_textlayer_textbackground(bgi_textlayer *t, int color) { t->bg = color & 0x07; }
 

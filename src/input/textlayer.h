@@ -15,8 +15,9 @@
  * and stdout is the console's tty, and detaches it at closegraph; with the
  * memory backend, pipes and tests stdio is left alone.
  *
- * Positions are 1-based as conio's gotoxy/wherex/wherey; the window is the
- * whole screen (80x60 cells on 640x480). Colours are palette indices.
+ * Positions are 1-based as conio's gotoxy/wherex/wherey, relative to the
+ * window (conio's window(); at first the whole screen, 80x60 cells on
+ * 640x480): text wraps and scrolls inside it. Colours are palette indices.
  */
 #ifndef BAREBGI_INPUT_TEXTLAYER_H
 #define BAREBGI_INPUT_TEXTLAYER_H
@@ -39,7 +40,8 @@ typedef struct bgi_textlayer_host {
 typedef struct bgi_textlayer {
     bgi_textlayer_host host;
     int cols, rows; /* of the screen, in 8x8 cells */
-    int x, y;       /* cursor, 0-based */
+    int x, y;       /* cursor, 0-based screen cells */
+    int wl, wt, wr, wb; /* conio's window, 0-based screen cells, inclusive */
     int fg, bg;     /* textcolor, textbackground */
     /* the line being typed for a stdin read, and what is left of the last one */
     char line[512];
@@ -64,6 +66,13 @@ int bgi_textlayer_wherey(const bgi_textlayer *t);
 void bgi_textlayer_textcolor(bgi_textlayer *t, int color);
 void bgi_textlayer_textbackground(bgi_textlayer *t, int color);
 int bgi_textlayer_putch(bgi_textlayer *t, int c);
+/* window(): 1-based screen cells, inclusive; an invalid one is ignored
+ * (returns false). The cursor goes to its top left. */
+bool bgi_textlayer_window(bgi_textlayer *t, int left, int top, int right, int bottom);
+/* delline/insline: the window's lines from the cursor's move up (the
+ * bottom one is cleared) or down (the cursor's is cleared). */
+void bgi_textlayer_delline(bgi_textlayer *t);
+void bgi_textlayer_insline(bgi_textlayer *t);
 int bgi_textlayer_cputs(bgi_textlayer *t, const char *s);
 
 /* Reads one edited line (with its '\n') into t->line, echoing: printable

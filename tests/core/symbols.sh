@@ -4,7 +4,11 @@
 set -eu
 lib=$1
 incdir=$2
-allowed=$(sed -n 's/^[A-Za-z_].*[ *]\([A-Za-z_][A-Za-z0-9_]*\)(.*/\1/p' "$incdir/graphics.h" "$incdir/conio.h" "$incdir/dos.h" | sort -u)
+allowed=$(sed -n 's/^[A-Za-z_].*[ *]\([A-Za-z_][A-Za-z0-9_]*\)(.*/\1/p' "$incdir/graphics.h" "$incdir/conio.h" "$incdir/dos.h" \
+    "$incdir/turboc.h" "$incdir"/turboc/*.h | sort -u)
+# main: the weak one for programs whose main is void (src/compat/main.c)
+allowed="$allowed
+main"
 exported=$(nm -D --defined-only "$lib" | awk '$2 ~ /^[TDBRVW]$/ {print $3}' | sed 's/@.*//' | sort -u)
 bad=0
 n=0

@@ -34,6 +34,7 @@ if not qemu_opt.disabled() and host_machine.cpu_family() in qemu_configs and hos
     link_args : ['-static'])
   # bgilab itself (its kiosk runs on the console), from liblab's objects.
   bgilab_static = executable('bgilab-static', bgilab_sources,
+    c_args : bgilab_c_args,
     include_directories : [lab_inc, public_inc],
     objects : [libbarebgi.get_static_lib().extract_all_objects(recursive : true),
                liblab.extract_all_objects(recursive : true)],

@@ -1,0 +1,98 @@
+# The compatibility corpus (corpus/): lab programs in the idioms of Turbo C
+# 2.0/3.0, Turbo C++ and Code::Blocks/WinBGIm, each built unchanged with
+# bgicc in every way run-compat.sh lists and run on the memory backend to
+# its golden picture (golden.txt). See README "Old programs".
+
+fs = import('fs')
+run_compat = find_program('run-compat.sh')
+bgicc_tree = meson.project_build_root() / 'src' / 'bgicc' / 'bgicc'
+compat_golden = meson.current_source_dir() / 'golden.txt'
+compat_work = meson.current_build_dir() / 'work'
+corpus = meson.current_source_dir() / 'corpus'
+
+# [name (corpus/NAME.c or .cpp), stdin, BGI_INPUT keys, exit status, text it must print]
+compat_cases = [
+  ['tc_dda_line', '100 100 500 300\n', '', 0, 'Enter x1 y1 x2 y2'],
+  ['tc_bresenham', '50 60\n400 200\n', '', 0, 'Enter end point'],
+  ['tc_knr_circle', '', '', 0, ''],
+  ['tc_ellipse', '320 240 200 100\n', '', 0, ''],
+  ['tc_fill_styles', '', '', 0, ''],
+  ['tc_floodfill', '', '', 0, ''],
+  ['tc_bar_chart', '5\n80\n65\n90\n45\n70\n', '', 0, 'Marks 5'],
+  ['tc_pie_chart', '', '', 0, ''],
+  ['tc_translate', '200 150\n', '', 0, ''],
+  ['tc_rotate', '30\n', '', 0, ''],
+  ['tc_scale_reflect', '1\n2 1.5\n', '', 0, ''],
+  ['tc_cohen_sutherland', '50 50 600 420\n', '', 0, ''],
+  ['tc_liang_barsky', '', '', 0, ''],
+  ['tc_bezier', '', '', 0, ''],
+  ['tc_koch', '', '', 0, ''],
+  ['tc_sierpinski', '', '', 0, ''],
+  ['tc_moving_car', '', '', 0, ''],
+  ['tc_bouncing_ball', '', '', 0, ''],
+  ['tc_analog_clock', '', '', 0, ''],
+  ['tc_digital_clock', '', '', 0, '10:00:04.00 1990-1-1'],
+  ['tc_siren', '', '', 0, ''],
+  ['tc_mouse_int86', '', '', 0, 'no mouse'],
+  ['tc_mouse_paint', '', '', 0, ''],
+  ['tc_int10_mode', '', '', 0, 'mode 12\nint 21h carry 1\nmode 03'],
+  ['tc_bioskey_box', '', '{up}{up}{right}{right}{right}{down}\\e', 0, ''],
+  ['tc_getch_arrows', '', '{right}{right}{up}{up}{left}{down}q', 0, ''],
+  ['tc_conio_menu', '2\n', '', 0, 'GRAPHICS MENU'],
+  ['tc_conio_window', '', '', 0, 'wide. [3,3]\n[3,2]\n[3,2]'],
+  ['tc_cgets', 'Alice\n', '', 0, 'read 5: Alice'],
+  ['tc_cscanf', '320 240 100\ny', '', 0, '3 values, answer y'],
+  ['tc_strings', '', '', 0, '0 1 0\n1010'],
+  ['tc_values_alloc', '', '', 0, 'MAXSHORT 32767, coreleft > 0: 1'],
+  ['tc_graphresult', '', '', 0, 'EGAVGA'],
+  ['tc_text_styles', '', '', 0, ''],
+  ['tc_line_styles', '', '', 0, ''],
+  ['tc_palette', '', '', 0, ''],
+  ['tc_viewport', '', '', 0, ''],
+  ['tc_getimage', '', '', 0, ''],
+  ['tc_pages', '', '', 0, ''],
+  ['tc_cube3d', '', '', 0, ''],
+  ['tc_snowman', '', '', 0, ''],
+  ['tc_far_pointers', '', '', 0, '81'],
+  ['tc_implicit_decl', '', '', 0, 'star drawn'],
+  ['tc_textmode', '', '', 0, '80x25 window 1..80'],
+  ['tc_restorecrt', '', '', 0, 'text mode, press a key'],
+  ['tc_sleep_frames', '', '', 0, ''],
+  ['tc_smiley', '', '', 0, ''],
+  ['tc_polygon_fill', '5\n320 50 420 400 100 180 540 180 220 400\n', '', 0, ''],
+  ['tc_window_viewport', '', '', 0, ''],
+  ['tcpp_dda', '100 400 500 100\n', '', 0, 'steps = 400'],
+  ['tcpp_circle_class', '', '', 0, ''],
+  ['tcpp_matrix_iomanip', '', '', 0, '   0.866  -0.500 100.000'],
+  ['tcpp_fstream_points', '', '', 0, '6 points'],
+  ['tcpp_menu', '1\n2\n3\n9\n0\n', '', 0, 'wrong choice'],
+  ['tcpp_bouncing', '', '', 0, ''],
+  ['tcpp_shapes_virtual', '', '', 0, ''],
+  ['tcpp_int_main_args', '', '', 3, 'argc 1 with a name'],
+  ['tcpp_clock', '', '', 0, '10:0:2'],
+  ['tcpp_strings', '', '', 0, 'BRESENHAM 2026 6202'],
+  ['tcpp_bioskey', '', 'a{f1}', 0, '1e61 1e61 0 3b 0'],
+  ['wb_initwindow', '', '', 0, '640 x 480'],
+  ['wb_initwindow_title', '', '', 0, 'window 0 799x599'],
+  ['wb_fullscreen', '', '', 0, '640 480 0\nafter closewindow: -1'],
+  ['wb_mouse_click', '', '', 0, '0 clicks, mouse at 320,240'],
+  ['wb_keys', '', '{right}{right}{down}{down}{left}{home}\\e', 0, ''],
+  ['wb_swapbuffers', '', '', 0, ''],
+  ['wb_rgb_values', '', '', 0, 'LIGHTRED = 255 85 85\nCOLOR = 10 20 30, same: 1'],
+  ['wb_winbgim_h', '', '', 0, 'current window 0, result 0\nwindow 3: Graphics error'],
+  ['wb_hilbert', '', '', 0, ''],
+]
+
+compat_env = []
+if get_option('b_sanitize') != 'none'
+  compat_env += ['BAREBGI_SANITIZE_CFLAGS=-fsanitize=' + get_option('b_sanitize')]
+endif
+foreach c : compat_cases
+  src = corpus / c[0] + (fs.exists(corpus / c[0] + '.c') ? '.c' : '.cpp')
+  test('compat-' + c[0], run_compat,
+    args : [bgicc_tree, ppmcheck.full_path(), compat_golden, compat_work, c[0], src,
+            c[1], c[2], c[3].to_string(), c[4]],
+    env : compat_env,
+    depends : [libbarebgi.get_shared_lib(), ppmcheck],
+    suite : 'compat', timeout : 180)
+endforeach

@@ -1,0 +1,95 @@
+#!/bin/sh
+# run-compat.sh - one program of the compatibility corpus: built with bgicc,
+# unchanged, by every compiler setting of its language, each build run on
+# the memory backend with its keys and input; every run must end with the
+# expected status and print the expected text, and draw the same picture,
+# whose checksum must be the golden one.
+#
+#   run-compat.sh BGICC PPMCHECK GOLDEN WORKDIR NAME SOURCE STDIN KEYS EXIT [TEXT]
+#
+# STDIN is printf %b text for the program's stdin; KEYS a BGI_INPUT script;
+# TEXT lines the program must print (each somewhere in its output)
+# ("" for none). C builds: cc; cc -std=gnu89; cc with GCC 14's errors
+# (-Werror=implicit-function-declaration -Werror=implicit-int, placed
+# where the compiler's defaults are, before bgicc's options); clang. C++:
+# c++, clang++. BAREBGI_UPDATE_GOLDEN=1 records the checksum.
+set -eu
+bgicc=$1 ppmcheck=$2 golden=$3 top=$4 name=$5 src=$6 input=$7 keys=$8 want_exit=$9
+shift 9
+want_text=${1:-}
+
+fail() { echo "FAIL: $name: $*"; exit 1; }
+
+work=$top/$name
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+
+case $src in
+*.cpp)
+    set -- "c++|CXX=c++"
+    command -v clang++ >/dev/null && set -- "$@" "clang++|CXX=clang++"
+    ;;
+*)
+    set -- "cc|CC=cc" "gnu89|CC=cc|-std=gnu89" \
+        "gcc14|CC=cc -Werror=implicit-function-declaration -Werror=implicit-int"
+    command -v clang >/dev/null && set -- "$@" "clang|CC=clang"
+    ;;
+esac
+
+# an empty BGI_INPUT is not the same as none (the text-mode getch looks)
+if [ -n "$keys" ]; then keyenv="BGI_INPUT=$keys"; else keyenv="BGI_INPUT_UNSET=1"; fi
+first_sum=
+for v in "$@"; do
+    label=${v%%|*}
+    rest=${v#*|}
+    envset=${rest%%|*}
+    extra=
+    case $rest in *"|"*) extra=${rest#*|} ;; esac
+    # shellcheck disable=SC2086 # extra options split on purpose
+    if ! env "$envset" "$bgicc" $extra ${BAREBGI_SANITIZE_CFLAGS:-} -o "prog-$label" "$src" \
+        >"compile-$label.log" 2>&1; then
+        cat "compile-$label.log"
+        fail "does not build with $label ($envset $extra)"
+    fi
+    status=0
+    printf '%b' "$input" | env -u BGI_INPUT "$keyenv" BGI_BACKEND=memory BGI_SNAPSHOT="$work/$label.ppm" \
+        timeout 60 "./prog-$label" >"stdout-$label.txt" 2>"stderr-$label.txt" || status=$?
+    [ "$status" = "$want_exit" ] ||
+        { cat "stderr-$label.txt"; fail "$label build: exit status $status, expected $want_exit"; }
+    # each line of TEXT must be a line's part, in any order
+    printf '%s\n' "$want_text" | while IFS= read -r want; do
+        [ -z "$want" ] || grep -qF -- "$want" "stdout-$label.txt" ||
+            { cat "stdout-$label.txt"; fail "$label build did not print '$want'"; }
+    done
+    [ -s "$label.ppm" ] || fail "$label build wrote no snapshot"
+    sum=$("$ppmcheck" "$label.ppm" checksum -)
+    if [ -z "$first_sum" ]; then
+        first_sum=$sum
+        first_label=$label
+        # to look at
+        printf '%b' "$input" | env -u BGI_INPUT "$keyenv" BGI_BACKEND=memory BGI_SNAPSHOT="$work/$name.png" \
+            timeout 60 "./prog-$label" >/dev/null 2>&1 || true
+    elif [ "$sum" != "$first_sum" ]; then
+        fail "the $label build draws another picture than the $first_label build ($sum, $first_sum)"
+    fi
+    if ! cmp -s "stdout-$label.txt" "stdout-$first_label.txt"; then
+        diff "stdout-$first_label.txt" "stdout-$label.txt" || true
+        fail "the $label build prints other text than the $first_label build"
+    fi
+done
+
+(
+    flock 9
+    if [ "${BAREBGI_UPDATE_GOLDEN:-0}" = 1 ]; then
+        grep -v "^$name " "$golden" >"$golden.tmp" 2>/dev/null || true
+        echo "$name $first_sum" >>"$golden.tmp"
+        sort "$golden.tmp" >"$golden"
+        rm -f "$golden.tmp"
+    fi
+) 9>"$top/golden.lock"
+expect=$(awk -v n="$name" '$1 == n { print $2 }' "$golden")
+[ -n "$expect" ] ||
+    fail "no golden checksum for $name (got $first_sum; look at $work/$name.png, then BAREBGI_UPDATE_GOLDEN=1 records it)"
+[ "$first_sum" = "$expect" ] || fail "checksum $first_sum, golden $expect (see $work/$name.png)"
+echo "ok: $name: built $# ways, same picture, $work/$name.png"

@@ -96,3 +96,16 @@ foreach c : compat_cases
     depends : [libbarebgi.get_shared_lib(), ppmcheck],
     suite : 'compat', timeout : 180)
 endforeach
+
+# The calls one by one (internal state: the static library).
+compat_unit = executable('test-compat', 'test_compat.c',
+  include_directories : [internal_inc, public_inc, config_inc],
+  link_with : libbarebgi.get_static_lib(), dependencies : lib_deps)
+test('compat-calls', compat_unit, env : {'BGI_BACKEND' : 'memory'}, suite : 'compat')
+
+# bgicc itself, from the build tree and installed.
+test('compat-bgicc', find_program('bgicc-test.sh'),
+  args : [bgicc_tree, find_program('meson').full_path(), meson.project_build_root(),
+          meson.current_build_dir() / 'bgicc-work'],
+  depends : [libbarebgi.get_shared_lib(), libbarebgi.get_static_lib()],
+  suite : 'compat', timeout : 300)

@@ -28,12 +28,12 @@ cd "$work"
 case $src in
 *.cpp)
     set -- "c++|CXX=c++"
-    command -v clang++ >/dev/null && set -- "$@" "clang++|CXX=clang++"
+    if command -v clang++ >/dev/null; then set -- "$@" "clang++|CXX=clang++"; else echo "note: no clang++, not built with it"; fi
     ;;
 *)
     set -- "cc|CC=cc" "gnu89|CC=cc|-std=gnu89" \
         "gcc14|CC=cc -Werror=implicit-function-declaration -Werror=implicit-int"
-    command -v clang >/dev/null && set -- "$@" "clang|CC=clang"
+    if command -v clang >/dev/null; then set -- "$@" "clang|CC=clang"; else echo "note: no clang, not built with it"; fi
     ;;
 esac
 

@@ -115,19 +115,27 @@ int bgi_parse_size(const char *e, int *w, int *h, char *why, size_t whylen)
     return 0;
 }
 
-/* The logical size: the mode's, or BGI_SIZE=WxH for programs that want more
- * (checked by bgi_check_environment before anything opened). */
-static void mode_size(const bgi_mode_info *m, int *w, int *h)
+/* BGI_SIZE when it is set and valid (bgi_check_environment refused an
+ * invalid one before anything opened). */
+bool bgi_env_size(int *w, int *h)
 {
-    *w = m->w;
-    *h = m->h;
     const char *e = getenv("BGI_SIZE");
     char why[128];
     int ew, eh;
     if (e && *e && bgi_parse_size(e, &ew, &eh, why, sizeof why) == 0) {
         *w = ew;
         *h = eh;
+        return true;
     }
+    return false;
+}
+
+/* The logical size: the mode's, or BGI_SIZE=WxH for programs that want more. */
+static void mode_size(const bgi_mode_info *m, int *w, int *h)
+{
+    *w = m->w;
+    *h = m->h;
+    bgi_env_size(w, h);
 }
 
 static bgi_canvas *tl_page(void *ctx) { return bgi_active(ctx); }

@@ -88,6 +88,9 @@ static inline void bgi_drawn(struct bgi *g)
         bgi_drawn_slow(g);
 }
 
+/* init.c: BGI_SIZE=WxH when set and valid (else w, h are left alone). */
+bool bgi_env_size(int *w, int *h);
+
 /* keys.c: the bytes pushed back for getch (ungetch's one, or the one or
  * two bioskey(1) looked at) and pushing some back (at most two in all). */
 int bgi_getch_pushed(struct bgi *g, int bytes[2]);

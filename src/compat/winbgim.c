@@ -71,12 +71,7 @@ static void max_size(int *w, int *h)
     }
     const char *b = getenv("BGI_BACKEND");
     if (b && strcmp(b, "memory") == 0) {
-        const char *e = getenv("BGI_SIZE");
-        int ew, eh;
-        if (e && sscanf(e, "%dx%d", &ew, &eh) == 2 && ew >= 16 && eh >= 16 && ew <= 8192 && eh <= 8192) {
-            *w = ew;
-            *h = eh;
-        }
+        bgi_env_size(w, h);
         return;
     }
     glob_t gl;

@@ -15,6 +15,13 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 export BGI_BACKEND=memory
 unset BGI_INPUT
+# A sanitizer build's library needs its programs built with the same runtime.
+san=${BAREBGI_SANITIZE_CFLAGS:-}
+if [ -n "$san" ]; then
+    CC="cc $san"
+    CXX="c++ $san"
+    export CC CXX
+fi
 
 # -- a header barebgi does not have: the compiler's line, then one of ours
 cat >dirprog.c <<'P'
@@ -87,6 +94,12 @@ printf '/* void main() was here */\n#include <graphics.h>\nint main() { return 5
 st=$?
 [ "$st" = 5 ] || { cat err.txt; fail "int main after a comment: status $st, not 5"; }
 
+if command -v clang++ >/dev/null; then # clang has no -fpreprocessed: bgicc strips comments itself
+    CXX="clang++ ${san:-}" "$bgicc" -r notvoid.cpp 2>err.txt
+    st=$?
+    [ "$st" = 5 ] || { cat err.txt; fail "clang++: int main after a comment: status $st, not 5"; }
+fi
+
 # -- a program without a main at all
 printf 'int f(void) { return 1; }\n' >nomain.c
 "$bgicc" nomain.c 2>err.txt && ./nomain 2>>err.txt && fail "a program without main ran"
@@ -127,14 +140,14 @@ if [ -n "$pc" ] && command -v pkg-config >/dev/null && command -v c++ >/dev/null
     libdir=$(dirname "$(dirname "$pc")")
     printf '#include <iostream.h>\n#include <graphics.h>\nint main() { cout << "plain" << endl; }\n' >plain.cpp
     # shellcheck disable=SC2086
-    c++ plain.cpp $flags -o plain 2>err.txt || { cat err.txt; fail "g++ with pkg-config: iostream.h"; }
+    c++ $san plain.cpp $flags -o plain 2>err.txt || { cat err.txt; fail "g++ with pkg-config: iostream.h"; }
     [ "$(LD_LIBRARY_PATH=$libdir ./plain)" = plain ] || fail "g++ with pkg-config: wrong output"
     # shellcheck disable=SC2086
-    c++ -DBAREBGI_VOID_MAIN vm.cpp $flags -o vmplain 2>err.txt || { cat err.txt; fail "g++ -DBAREBGI_VOID_MAIN"; }
+    c++ $san -DBAREBGI_VOID_MAIN vm.cpp $flags -o vmplain 2>err.txt || { cat err.txt; fail "g++ -DBAREBGI_VOID_MAIN"; }
     out=$(LD_LIBRARY_PATH=$libdir ./vmplain y) || fail "g++ -DBAREBGI_VOID_MAIN: status $?"
     [ "$out" = 2y ] || fail "g++ -DBAREBGI_VOID_MAIN printed '$out'"
     # shellcheck disable=SC2086
-    c++ vm.cpp $flags -o vmplain2 2>/dev/null && fail "g++ accepted void main without the define (README says it does not)"
+    c++ $san vm.cpp $flags -o vmplain2 2>/dev/null && fail "g++ accepted void main without the define (README says it does not)"
 fi
 
 [ "$failures" = 0 ] && echo "ok: bgicc"

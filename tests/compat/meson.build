@@ -107,5 +107,6 @@ test('compat-calls', compat_unit, env : {'BGI_BACKEND' : 'memory'}, suite : 'com
 test('compat-bgicc', find_program('bgicc-test.sh'),
   args : [bgicc_tree, find_program('meson').full_path(), meson.project_build_root(),
           meson.current_build_dir() / 'bgicc-work'],
+  env : compat_env,
   depends : [libbarebgi.get_shared_lib(), libbarebgi.get_static_lib()],
   suite : 'compat', timeout : 300)

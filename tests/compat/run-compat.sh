@@ -37,6 +37,12 @@ case $src in
     ;;
 esac
 
+# Under the sanitizers (the suite's second CI pass) one build is enough: the
+# other compilers' acceptance was checked in the plain build.
+if [ -n "${BAREBGI_SANITIZE_CFLAGS:-}" ]; then
+    set -- "$1"
+fi
+
 # an empty BGI_INPUT is not the same as none (the text-mode getch looks)
 if [ -n "$keys" ]; then keyenv="BGI_INPUT=$keys"; else keyenv="BGI_INPUT_UNSET=1"; fi
 first_sum=

@@ -101,6 +101,9 @@ subdir('src/bgicc')
 # ---- the lab and bgilab ----
 subdir('src/lab')
 subdir('src/app')
+# the kiosk's unit, user and settings; the man pages
+subdir('systemd')
+subdir('docs/man')
 
 # ---- tests and benchmarks ----
 subdir('tests')

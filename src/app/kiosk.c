@@ -13,8 +13,18 @@
 #include <string.h>
 
 #include "app.h"
+#include "kiosk_conf.h"
 #include "play.h"
 #include "ui.h"
+
+/* /etc/bgilab/kiosk.conf as read at start (NULL: every experiment, no report). */
+static const struct kiosk_conf *kconf;
+
+static int menu_count(void) { return kconf && kconf->nmenu ? kconf->nmenu : lab_module_count(); }
+static const struct lab_module *menu_at(int i)
+{
+    return kconf && kconf->nmenu ? kconf->menu[i] : lab_module_at(i);
+}
 
 static void draw_menu(int sel)
 {
@@ -23,17 +33,24 @@ static void draw_menu(int sel)
     setcolor(YELLOW);
     settextstyle(DEFAULT_FONT, HORIZ_DIR, 2 * ui_scale());
     outtextxy(U(16), U(8), "Computer Graphics Lab");
-    int n = lab_module_count();
+    int n = menu_count();
     int per = (getmaxy() - U(60)) / U(14);
     int first = sel >= per ? sel - per + 1 : 0;
     for (int i = first; i < n && i < first + per; i++) {
-        const struct lab_module *m = lab_module_at(i);
+        const struct lab_module *m = menu_at(i);
         int y = U(40) + (i - first) * U(14);
         if (i == sel) {
             setfillstyle(SOLID_FILL, CYAN);
             bar(U(12), y - U(3), getmaxx() - U(12), y + U(10));
         }
         ui_text(U(20), y, i == sel ? BLACK : LIGHTGRAY, "%5s  %s", m->number, m->title);
+    }
+    /* a bad kiosk.conf is said where the admin looks: on the kiosk itself */
+    if (kconf && kconf->nproblems) {
+        int cols = getmaxx() / U(8) - 1, len = (int)strlen(kconf->problems);
+        for (int line = 0, at = 0; line < 2 && at < len; line++, at += cols)
+            ui_text(U(4), getmaxy() - U(len > cols ? 34 : 22) + U(12) * line, LIGHTRED, "%.*s", cols,
+                    kconf->problems + at);
     }
     ui_footer("Up/Down choose   Enter open   H help   Esc quit");
 }
@@ -261,7 +278,7 @@ static int form(const struct lab_module *m)
 int kiosk_run(unsigned idle_ms)
 {
     play_idle_ms = idle_ms;
-    int sel = 0, n = lab_module_count();
+    int sel = 0, n = menu_count();
     for (;;) {
         draw_menu(sel);
         int c = read_key(0);
@@ -284,10 +301,10 @@ int kiosk_run(unsigned idle_ms)
         case 'h':
         case 'H':
         case KEY_F1:
-            show_help(lab_module_at(sel));
+            show_help(menu_at(sel));
             break;
         case KEY_ENTER:
-            form(lab_module_at(sel));
+            form(menu_at(sel));
             break;
         default:
             break;
@@ -297,12 +314,16 @@ int kiosk_run(unsigned idle_ms)
 
 int cmd_kiosk(int argc, char **argv)
 {
+    static struct kiosk_conf conf;
+    const char *conf_path = BGILAB_KIOSK_CONF;
+    int conf_required = 0, idle_given = 0;
     unsigned idle = 300;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            puts("usage: bgilab kiosk [--idle SECONDS] [--snapshot-dir DIR]\n"
+            puts("usage: bgilab kiosk [--config FILE] [--idle SECONDS] [--snapshot-dir DIR]\n"
                  "  the full-screen menu: Up/Down choose, Enter open, Esc back, H help.\n"
                  "  After SECONDS (default 300, 0 = never) without a key it returns to the menu.\n"
+                 "  --config FILE: the settings (default " BGILAB_KIOSK_CONF "; see bgilab(1)).\n"
                  "  --snapshot-dir DIR (for tests): before reading each key, write the screen\n"
                  "  to DIR/0000.ppm, DIR/0001.ppm, ... (DIR must exist); the only way it runs\n"
                  "  on the memory backend. Without a display it says so and exits 1.");
@@ -317,7 +338,13 @@ int cmd_kiosk(int argc, char **argv)
                 return EXIT_USAGE;
             }
             idle = (unsigned)s;
+            idle_given = 1;
             i++;
+            continue;
+        }
+        if (!strcmp(argv[i], "--config") && i + 1 < argc) {
+            conf_path = argv[++i];
+            conf_required = 1;
             continue;
         }
         if (!strcmp(argv[i], "--snapshot-dir") && i + 1 < argc) {
@@ -331,6 +358,11 @@ int cmd_kiosk(int argc, char **argv)
         fprintf(stderr, "bgilab kiosk: unexpected argument '%s'\n", argv[i]);
         return EXIT_USAGE;
     }
+    kiosk_conf_load(&conf, conf_path, conf_required);
+    kiosk_conf_apply(&conf);
+    kconf = &conf;
+    if (!idle_given)
+        idle = conf.idle_s;
     /* On the memory backend nobody could use it (and under systemd it would
      * restart for ever): only the test hook, scripted, may run it there. */
     if (open_screen("kiosk", "bgilab gallery DIR renders every experiment's default scene into "

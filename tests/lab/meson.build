@@ -25,3 +25,12 @@ test('test_check', find_program('test_check.sh'),
           meson.project_source_root() / 'include', meson.project_build_root(),
           get_option('b_sanitize') != 'none' ? '-fsanitize=' + get_option('b_sanitize') : ''],
   depends : [bgilab, libbarebgi.get_shared_lib()], suite : 'lab', timeout : 240)
+# /etc/bgilab/kiosk.conf: the parser, then the kiosk reading a file.
+test_kiosk_conf = executable('test_kiosk_conf', 'test_kiosk_conf.c', kiosk_conf_src,
+  include_directories : [lab_inc, app_inc, public_inc],
+  c_args : ['-DSHIPPED_CONF="' + (meson.project_source_root() / 'systemd/kiosk.conf') + '"'],
+  link_with : [liblab, libbarebgi.get_static_lib()],
+  dependencies : lib_deps)
+test('test_kiosk_conf', test_kiosk_conf, suite : 'lab', timeout : 60)
+test('test_kiosk_conf_run', find_program('test_kiosk_conf_run.sh'), args : [bgilab.full_path()],
+  depends : bgilab, suite : 'lab', timeout : 60)

@@ -1,0 +1,1 @@
+install_man('bgilab.1', 'barebgi.3')

@@ -21,6 +21,7 @@ enum { LINE_MAX_LEN = 4096, IDLE_MAX = 86400, MODE_MAX = 16384 };
 void kiosk_conf_defaults(struct kiosk_conf *c)
 {
     memset(c, 0, sizeof *c);
+    c->report = stderr;
     c->idle_s = 300;
     /* Not the library's Ctrl+Alt+Backspace, which students know from their
      * own programs: leaving the kiosk is the instructor's business. */
@@ -35,10 +36,10 @@ static void problem(struct kiosk_conf *c, const char *origin, int line, const ch
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    if (line > 0)
-        fprintf(stderr, "bgilab kiosk: %s:%d: %s\n", origin, line, msg);
-    else
-        fprintf(stderr, "bgilab kiosk: %s: %s\n", origin, msg);
+    if (c->report && line > 0)
+        fprintf(c->report, "bgilab kiosk: %s:%d: %s\n", origin, line, msg);
+    else if (c->report)
+        fprintf(c->report, "bgilab kiosk: %s: %s\n", origin, msg);
     if (c->nproblems++ == 0) {
         if (line > 0)
             snprintf(c->problems, sizeof c->problems, "%s:%d: %s", origin, line, msg);

@@ -8,6 +8,7 @@
 #define BGILAB_KIOSK_CONF_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "lab.h"
 
@@ -21,6 +22,7 @@ struct kiosk_conf {
     char exit_chord[64];    /* BGI_QUIT_CHORD syntax, or "none" */
     char keymap[16];        /* "console" or "us" */
     unsigned mode_w, mode_h; /* 0: the display's preferred mode */
+    FILE *report;           /* where problems are said as found (stderr; NULL: nowhere) */
     int nproblems;          /* lines reported */
     char problems[480];     /* the first of them, for the screen ("" when none) */
 };
@@ -29,7 +31,7 @@ struct kiosk_conf {
 void kiosk_conf_defaults(struct kiosk_conf *c);
 /* kiosk_conf_parse - len bytes of text (need not end in NUL, may hold any
  * byte) over c's current values; origin names the file in reports, which go
- * to stderr (the journal under systemd) and into c->problems.
+ * to c->report (stderr: the journal under systemd) and into c->problems.
  * Returns the number of problems (0: all good). */
 int kiosk_conf_parse(struct kiosk_conf *c, const char *text, size_t len, const char *origin);
 /* kiosk_conf_load - defaults, then path if it exists. A missing file is

@@ -9,11 +9,13 @@ fuzz_targets = {
   'chr' : files('fuzz_chr.c'),
   'image' : files('fuzz_image.c'),
   'check-stdin' : files('fuzz_check_stdin.c', '../../src/app/check_spec.c'),
+  'kiosk_conf' : files('fuzz_kiosk_conf.c') + kiosk_conf_src,
 }
 fuzz_target_deps = {
   # bgilab check's --stdin templates: the lab's modules, bgilab's check_spec.c
   'check-stdin' : [declare_dependency(link_with : liblab,
                                       include_directories : [lab_inc, include_directories('../../src/app')])],
+  'kiosk_conf' : [declare_dependency(link_with : liblab, include_directories : [lab_inc, app_inc])],
 }
 # the terminal backend's reply parser (built with libchafa only)
 if chafa_dep.found()

@@ -21,3 +21,4 @@ install_data('kiosk.conf', install_dir : get_option('sysconfdir') / 'bgilab')
 kiosk_enable = configure_file(input : 'bgilab-kiosk-enable.in', output : 'bgilab-kiosk-enable',
   configuration : {'sysusersdir' : sysusersdir}, install_dir : get_option('sbindir'),
   install_mode : 'rwxr-xr-x')
+install_data('bgilab-kiosk-giveup@.service', install_dir : unitdir)

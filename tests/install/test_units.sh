@@ -1,12 +1,12 @@
 #!/bin/sh
-# test_units.sh UNIT BGILAB BINDIR SYSUSERS - the kiosk's unit as meson
+# test_units.sh UNIT BGILAB BINDIR SYSUSERS GIVEUP - the kiosk's unit as meson
 # configured it: ExecStart is the installed bgilab, every hardening setting
 # the issue names is there, `systemd-analyze verify` finds nothing, and
 # `systemd-analyze security` (offline) rates it 2.0 or better. The sysusers
 # file makes an unprivileged user in video and input (dry run on a fake /etc).
 # Exit 77 when systemd-analyze is not installed.
 set -eu
-unit=$1 bgilab=$2 bindir=$3 sysusers=$4
+unit=$1 bgilab=$2 bindir=$3 sysusers=$4 giveup=$5
 command -v systemd-analyze >/dev/null 2>&1 || { echo "SKIP: no systemd-analyze"; exit 77; }
 t=$(mktemp -d)
 trap 'rm -rf "$t"' EXIT
@@ -14,7 +14,7 @@ fail=0
 bad() { echo "FAIL: $*" >&2; fail=1; }
 
 grep -qx "ExecStart=$bindir/bgilab kiosk" "$unit" || bad "ExecStart is not $bindir/bgilab kiosk: $(grep ExecStart "$unit")"
-for want in 'Conflicts=getty@%i.service' 'OnSuccess=getty@%i.service' 'OnFailure=getty@%i.service' \
+for want in 'Conflicts=getty@%i.service' 'OnSuccess=getty@%i.service' 'OnFailure=bgilab-kiosk-giveup@%i.service' \
     'User=bgilab' 'Restart=always' 'StartLimitBurst=5' 'StartLimitIntervalSec=120' \
     'NoNewPrivileges=yes' 'ProtectSystem=strict' 'ProtectHome=yes' 'PrivateTmp=yes' \
     'DevicePolicy=closed' 'DeviceAllow=char-drm rw' 'DeviceAllow=char-fb rw' 'DeviceAllow=char-input rw' \
@@ -32,6 +32,12 @@ sed "s|^ExecStart=$bindir/bgilab|ExecStart=$bgilab|" "$unit" >"$t/units/bgilab-k
 ln -s bgilab-kiosk@.service "$t/units/bgilab-kiosk@tty1.service"
 if ! systemd-analyze verify --man=no "$t/units/bgilab-kiosk@tty1.service" >"$t/verify" 2>&1 || [ -s "$t/verify" ]; then
     bad "systemd-analyze verify: $(cat "$t/verify")"
+fi
+# the give-up unit too
+cp "$giveup" "$t/units/bgilab-kiosk-giveup@.service"
+ln -s bgilab-kiosk-giveup@.service "$t/units/bgilab-kiosk-giveup@tty1.service"
+if ! systemd-analyze verify --man=no "$t/units/bgilab-kiosk-giveup@tty1.service" >"$t/verify" 2>&1 || [ -s "$t/verify" ]; then
+    bad "systemd-analyze verify (give-up unit): $(cat "$t/verify")"
 fi
 # and it would have failed on a unit with a fault in it (the check can fail)
 sed 's/^Restart=always/Restart=sometimes/' "$t/units/bgilab-kiosk@.service" >"$t/units/broken@.service"

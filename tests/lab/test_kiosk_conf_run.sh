@@ -59,5 +59,11 @@ kiosk missing "$t/nosuch.conf" '\e'
 grep -q "$t/nosuch.conf: No such file or directory; using the defaults" "$t/missing.err" ||
     bad "a missing --config file was not reported"
 cmp -s "$t/all-1/0000.ppm" "$t/missing/0000.ppm" && bad "a missing file's report is not on the screen"
+# no display: the kiosk fails (its service retries), it never runs unseen in memory
+if env -u BGI_BACKEND BGI_DRM_DEVICE=/nonexistent BGI_FBDEV=/nonexistent BGI_INPUT='\e' \
+    "$bgilab" kiosk --config "$t/empty.conf" 2>"$t/nodisplay.err"; then
+    bad "the kiosk ran without a display"
+fi
+grep -q 'bgilab kiosk: no display' "$t/nodisplay.err" || bad "no display was not said: $(cat "$t/nodisplay.err")"
 [ "$fail" = 0 ] && echo "test_kiosk_conf_run: all checks passed"
 exit "$fail"

@@ -1,1 +1,1 @@
-install_man('bgilab.1', 'barebgi.3')
+install_man('bgilab.1', 'barebgi.3', 'bgilab-kiosk-enable.8')

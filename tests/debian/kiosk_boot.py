@@ -312,6 +312,21 @@ def main():
         path = os.path.join(out, "after-chord.ppm")
         vm.screendump(path)
         subprocess.run(["convert", path, os.path.join(out, "after-chord.png")], check=False)
+
+        # started again by hand: the getty leaves, the menu is back
+        sh.run("systemctl start bgilab-kiosk@tty1")
+        ok, s = wait_state("getty@tty1", "inactive", 60)
+        result(ok, "start-again-stops-getty", s)
+        screen(0, "menu-started-again")
+        # a kiosk that cannot open the display: retried, then it gives up and
+        # the login prompt comes back (the manager's environment reaches it)
+        sh.run("systemctl set-environment BGI_DRM_DEVICE=/nonexistent BGI_FBDEV=/nonexistent && "
+               "systemctl restart bgilab-kiosk@tty1")
+        ok, s = wait_state("getty@tty1", "active", 180)
+        rc, res = sh.run("systemctl show -P Result bgilab-kiosk@tty1; systemctl show -P NRestarts bgilab-kiosk@tty1")
+        result(ok and "start-limit-hit" in res, "gives-up-getty-back", f"getty {s}, kiosk {res.split()}")
+        rc, o = sh.run("journalctl -b -u bgilab-kiosk@tty1 --no-pager -o cat | grep -c 'no display' || true")
+        result(o.strip().splitlines()[-1:] != ["0"], "journal-says-why", o.strip())
         sh.run("systemctl poweroff --no-block")
     finally:
         vm.stop()

@@ -17,9 +17,11 @@ sh "$here/build-debs.sh" "$src" "$out"
 mkdir -p "$cache/apt-archives"
 t0=$(date +%s)
 # the packages the chroot has before ours: a compiler and what libbarebgi-dev
-# depends on, so that what is left after the purge is what was there before
+# depends on, so that what is left after the purge is what was there before;
+# udev as on any console machine (it owns the group input, which the kiosk's
+# sysusers file would otherwise create, and a purge leaves a system group)
 mmdebstrap --variant=minbase --mode=root --quiet \
-    --include=gcc,libc6-dev,pkg-config,libdrm-dev,libevdev-dev,libpng-dev,hershey-fonts-data,systemd,passwd \
+    --include=gcc,libc6-dev,pkg-config,libdrm-dev,libevdev-dev,libpng-dev,hershey-fonts-data,systemd,udev,passwd \
     --dpkgopt='path-exclude=/usr/share/doc/*' --dpkgopt='path-exclude=/usr/share/locale/*' \
     --skip=essential/unlink \
     --setup-hook="mkdir -p \"\$1\"/var/cache/apt/archives/" \

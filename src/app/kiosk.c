@@ -381,16 +381,6 @@ int cmd_kiosk(int argc, char **argv)
             return 1;
         }
     }
-    /* Auto mode falls back to memory: a kiosk nobody can see. Fail instead,
-     * so that its service tries again (the display driver may still be
-     * loading) and then gives the console back to the getty. */
-    const char *asked = getenv("BGI_BACKEND");
-    if (!strcmp(bgi_backend_name(), "memory") && !(asked && !strcmp(asked, "memory"))) {
-        closegraph();
-        fprintf(stderr, "bgilab kiosk: no display (no DRM or framebuffer device could be opened; "
-                        "BGI_DEBUG=1 says why)\n");
-        return 1;
-    }
     int rc = kiosk_run(idle * 1000u);
     closegraph();
     return rc;

@@ -13,8 +13,8 @@ exec 9>"$out/.lock"
 flock 9
 # what is in the tree (git's files, tracked or not, ignored ones left out)
 list() { (cd "$src" && if git rev-parse --git-dir >/dev/null 2>&1; then git ls-files -co --exclude-standard; else find . -path ./build -prune -o -type f -print; fi) | sort; }
-# (this suite's own scripts are not in the packages: editing them rebuilds nothing)
-stamp=$(list | grep -v '^tests/debian/' | (cd "$src" && xargs -d '\n' sha256sum 2>/dev/null) | sha256sum | cut -d' ' -f1)
+# (this suite's scripts, the README and .ci are not in the packages: editing them rebuilds nothing)
+stamp=$(list | grep -v -e '^tests/debian/' -e '^README.md$' -e '^.ci/' | (cd "$src" && xargs -d '\n' sha256sum 2>/dev/null) | sha256sum | cut -d' ' -f1)
 if [ -f "$out/.stamp" ] && [ "$(cat "$out/.stamp")" = "$stamp" ] && ls "$out"/bgilab_*.deb >/dev/null 2>&1; then
     echo "build-debs: the packages of this tree are already in $out"
     exit 0

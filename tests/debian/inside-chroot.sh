@@ -69,7 +69,9 @@ cc -static /tmp/prog.c $(pkg-config --static --cflags --libs barebgi) -o /tmp/pr
 bgilab list | grep -q 'bresenham-line' && ok "bgilab list" || bad "bgilab list"
 BGI_BACKEND=memory bgilab run midpoint-circle --out /tmp/c.png && [ -s /tmp/c.png ] && ok "bgilab run midpoint-circle --out" ||
     bad "bgilab run --out"
-BGI_BACKEND=memory BGI_INPUT='{down}\r\r\e\e\e' bgilab kiosk </dev/null && ok "bgilab kiosk on the memory backend" || bad "bgilab kiosk"
+mkdir -p /tmp/kiosk-shots
+BGI_BACKEND=memory BGI_INPUT='{down}\r\r\e\e\e' bgilab kiosk --snapshot-dir /tmp/kiosk-shots </dev/null &&
+    [ -s /tmp/kiosk-shots/0000.ppm ] && ok "bgilab kiosk on the memory backend (its test hook)" || bad "bgilab kiosk"
 [ -f /usr/share/man/man1/bgilab.1.gz ] && [ -f /usr/share/man/man3/barebgi.3.gz ] && ok "man pages" || bad "man pages missing"
 dpkg-query -W -f='${Conffiles}\n' bgilab | grep -q '/etc/bgilab/kiosk.conf' && ok "kiosk.conf is a conffile" || bad "kiosk.conf is not a conffile"
 systemd-analyze verify --man=no bgilab-kiosk@tty1.service >/tmp/verify 2>&1 && [ ! -s /tmp/verify ] &&

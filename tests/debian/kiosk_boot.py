@@ -181,12 +181,15 @@ def main():
     keys = [("menu", "down", "{down}"), ("menu-down", "ret", "\r"), ("form", "ret", "\r"),
             ("view", "esc", "\x1b"), ("form-back", "esc", "\x1b"), ("menu-back", None, "")]
     exp = os.path.join(out, "expect")
-    shutil.rmtree(exp, ignore_errors=True)
-    os.makedirs(exp)
-    subprocess.run([args.bgilab, "kiosk", "--config", os.path.join(args.src, "systemd", "kiosk.conf"),
-                    "--snapshot-dir", exp], stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                   env=dict(os.environ, BGI_BACKEND="memory",
-                            BGI_INPUT="".join(k[2] for k in keys) + "\x1b"), check=False)
+
+    def render_expected(size):
+        """The kiosk fills the panel: rendered at the screendump's size."""
+        shutil.rmtree(exp, ignore_errors=True)
+        os.makedirs(exp)
+        subprocess.run([args.bgilab, "kiosk", "--config", os.path.join(args.src, "systemd", "kiosk.conf"),
+                        "--snapshot-dir", exp], stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                       env=dict(os.environ, BGI_BACKEND="memory", BGI_SIZE="%dx%d" % size,
+                                BGI_INPUT="".join(k[2] for k in keys) + "\x1b"), check=False)
 
     cfg = {"append": "systemd.show_status=0 rootfstype=tmpfs",
            "qemu": ["-m", "1024", "-device", "VGA,id=vga0", "-device", "qemu-xhci,id=xhci",
@@ -230,6 +233,9 @@ def main():
             end = time.monotonic() + timeout
             while time.monotonic() < end:
                 if vm.screendump(path):
+                    if not os.path.isdir(exp):
+                        w, h, _ = run.read_ppm(path)
+                        render_expected((w, h))
                     ok, msg = run.compare(os.path.join(exp, f"{k:04d}.ppm"), path, "XRGB8888")
                     if ok:
                         break

@@ -246,8 +246,9 @@ def main():
 
         ok, s = wait_state("bgilab-kiosk@tty1", "active", 120)
         result(ok, "kiosk-active", s)
+        # agetty names its tty "-" (its stdin): count those whose stdin is tty1
         getty_tty1 = ("for p in $(grep -l agetty /proc/[0-9]*/comm 2>/dev/null); do "
-                      "tr '\\0' ' ' < ${p%comm}cmdline; echo; done | grep -c ' tty1' || true")
+                      "readlink ${p%comm}fd/0; done | grep -c '^/dev/tty1$' || true")
         rc, o = sh.run("cat /sys/class/tty/tty0/active; echo gettys=$(" + getty_tty1 + ")")
         result("tty1" in o and "gettys=0" in o, "tty1-shown-no-getty-on-it", o.replace("\n", " "))
         result(state("getty@tty1")[0] != "active", "getty-tty1-stopped")

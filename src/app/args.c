@@ -14,6 +14,17 @@
 
 #include "app.h"
 
+/* The split vector and its names are the program's argv from here on,
+ * freed at exit (the commands may rearrange argv, so main cannot: it was a
+ * leak LeakSanitizer reported). */
+static char **split_argv;
+static char *split_names;
+static void free_split(void)
+{
+    free(split_argv);
+    free(split_names);
+}
+
 char **split_option_values(int *argc, char **argv)
 {
     int extra = 0;
@@ -25,9 +36,16 @@ char **split_option_values(int *argc, char **argv)
     }
     if (extra == 0)
         return argv;
+    size_t total = 0;
+    for (int i = 1; i < *argc; i++)
+        total += strlen(argv[i]) + 1;
     char **out = calloc((size_t)*argc + (size_t)extra + 1, sizeof *out);
-    if (!out)
+    char *names = malloc(total + 1), *next = names;
+    if (!out || !names) {
+        free(out);
+        free(names);
         return argv; /* the commands then see the joined form, as before */
+    }
     int n = 0;
     bool split = true;
     for (int i = 0; i < *argc; i++) {
@@ -40,17 +58,16 @@ char **split_option_values(int *argc, char **argv)
             continue;
         }
         size_t len = (size_t)(eq - a);
-        char *name = malloc(len + 1);
-        if (!name) {
-            free(out);
-            return argv;
-        }
-        memcpy(name, a, len);
-        name[len] = 0;
-        out[n++] = name;
+        memcpy(next, a, len);
+        next[len] = 0;
+        out[n++] = next;
+        next += len + 1;
         out[n++] = (char *)eq + 1;
     }
     out[n] = NULL;
     *argc = n;
+    split_argv = out;
+    split_names = names;
+    atexit(free_split);
     return out; /* lives as long as the program */
 }

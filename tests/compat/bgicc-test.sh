@@ -94,8 +94,10 @@ printf '/* void main() was here */\n#include <graphics.h>\nint main() { return 5
 st=$?
 [ "$st" = 5 ] || { cat err.txt; fail "int main after a comment: status $st, not 5"; }
 
-if command -v clang++ >/dev/null; then # clang has no -fpreprocessed: bgicc strips comments itself
-    CXX="clang++ ${san:-}" "$bgicc" -r notvoid.cpp 2>err.txt
+# (not in a sanitizer build: clang's ASan runtime cannot join the library's,
+# which gcc built with its own)
+if command -v clang++ >/dev/null && [ -z "$san" ]; then # clang has no -fpreprocessed: bgicc strips comments itself
+    CXX="clang++" "$bgicc" -r notvoid.cpp 2>err.txt
     st=$?
     [ "$st" = 5 ] || { cat err.txt; fail "clang++: int main after a comment: status $st, not 5"; }
 fi

@@ -266,9 +266,26 @@ typedef uint16_t bgi_v8h __attribute__((vector_size(16)));
 static inline __attribute__((always_inline)) void
 planes_gather(void *v, size_t bpp, const bgi_v16 *restrict planes, bgi_v16 ix)
 {
+    bgi_v16 b0 = plane_lookup(planes[0], ix), b1 = plane_lookup(planes[1], ix);
+#if defined(__clang__)
+    /* clang has GCC's vectors but not __builtin_shuffle: the same bytes, one
+     * by one (clang builds are the fuzzers'; speed is gcc's) */
+    uint8_t *o = v;
+    bgi_v16 b2 = plane_lookup(planes[2], ix);
+    for (int k = 0; k < G; k++) {
+        if (bpp == 2) {
+            o[2 * k] = b0[k];
+            o[2 * k + 1] = b1[k];
+        } else {
+            o[4 * k] = b0[k];
+            o[4 * k + 1] = b1[k];
+            o[4 * k + 2] = b2[k];
+            o[4 * k + 3] = 0;
+        }
+    }
+#else
     const bgi_v16 lo = { 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23 };
     const bgi_v16 hi = { 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31 };
-    bgi_v16 b0 = plane_lookup(planes[0], ix), b1 = plane_lookup(planes[1], ix);
     bgi_v16 p[2] = { __builtin_shuffle(b0, b1, lo), __builtin_shuffle(b0, b1, hi) };
     if (bpp == 2) {
         memcpy(v, p, 32);
@@ -284,6 +301,7 @@ planes_gather(void *v, size_t bpp, const bgi_v16 *restrict planes, bgi_v16 ix)
         w[2 * h + 1] = __builtin_shuffle(a, b, whi);
     }
     memcpy(v, w, 64);
+#endif
 }
 
 /* x86-64: an AVX2 and an SSSE3 build beside the baseline (SSE2 has no byte
@@ -305,6 +323,11 @@ static inline __attribute__((always_inline)) void repeat_pixels(void *restrict o
 {
     const uint8_t *in = v;
     uint8_t *o = out;
+#if defined(__clang__)
+    for (int k = 0; k < G; k++) /* no __builtin_shuffle in clang: per pixel */
+        for (int j = 0; j < s; j++)
+            memcpy(o + ((size_t)k * (size_t)s + (size_t)j) * bpp, in + (size_t)k * bpp, bpp);
+#else
     if (bpp == 4) {
         const bgi_v4u m2[2] = { { 0, 0, 1, 1 }, { 2, 2, 3, 3 } };
         const bgi_v4u m3[3] = { { 0, 0, 0, 1 }, { 1, 1, 2, 2 }, { 2, 3, 3, 3 } };
@@ -329,6 +352,7 @@ static inline __attribute__((always_inline)) void repeat_pixels(void *restrict o
             o += 16 * s;
         }
     }
+#endif
 }
 
 /* What every cell of a row has in common: the OR and the AND of all of

@@ -198,6 +198,11 @@ static int open_graphics(struct bgi *g, int w, int h, int colors)
     free(g->snapshot_path);
     const char *snap = getenv("BGI_SNAPSHOT");
     g->snapshot_path = snap && *snap ? strdup(snap) : NULL;
+    /* The auto fallback has just said why no display opened; without a
+     * snapshot the drawing would then vanish without a word. */
+    if (!console && !g->snapshot_path && (!backend || strcmp(backend, "memory") != 0))
+        bgi_log_info("no display: drawing into memory only; BGI_SNAPSHOT=FILE.png saves the "
+                     "picture at closegraph (see barebgi(3))");
     g->opened = true;
     g->graphics = true;
     if (!console)

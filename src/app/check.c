@@ -257,8 +257,9 @@ static void check_usage(FILE *f)
             "  --class DIR      every *.c, *.cpp and executable in DIR: one line each, and\n"
             "                   class.csv, class.html and pictures in --report DIR\n"
             "                   (default ./check-EXPERIMENT)\n"
-            "  --cc COMMAND     how to compile ({src}, {out}; default: bgicc if installed,\n"
-            "                   else cc with pkg-config barebgi)\n"
+            "  --cc COMMAND     how to compile ({src}, {out}; default: the bgicc of this\n"
+            "                   bgilab (installed beside it, or in its build tree), else\n"
+            "                   bgicc on PATH, else cc with pkg-config barebgi)\n"
             "Exit status: 0 right on every input set, 1 wrong on some, 2 bad usage.\n"
             "Checkable experiments: %s\n",
             check_spec_list());

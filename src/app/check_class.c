@@ -60,8 +60,41 @@ static size_t shell_quote(const char *text, char *out, size_t len)
     return w;
 }
 
+/* The bgicc that belongs with this bgilab: beside it when installed, in
+ * the build tree's src/bgicc/ when run from there (a teacher trying the
+ * README's first command has nothing installed); "" when neither exists. */
+static const char *own_bgicc(char *buf, size_t len)
+{
+    char self[4096];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0)
+        return "";
+    self[n] = '\0';
+    char *slash = strrchr(self, '/');
+    if (!slash)
+        return "";
+    *slash = '\0';
+    static const char *const near[] = {"/bgicc", "/../bgicc/bgicc"};
+    for (size_t i = 0; i < sizeof near / sizeof near[0]; i++) {
+        char path[4200];
+        snprintf(path, sizeof path, "%s%s", self, near[i]);
+        if (access(path, X_OK) == 0) {
+            snprintf(buf, len, "%s", path);
+            return buf;
+        }
+    }
+    return "";
+}
+
+static size_t shell_quote(const char *text, char *out, size_t len);
+
 int check_compile(const char *src, const char *out, const char *cc, char *err, size_t len)
 {
+    char mine[4200], quoted[8500], own_cc[8600];
+    if (!cc && own_bgicc(mine, sizeof mine)[0] && shell_quote(mine, quoted, sizeof quoted)) {
+        snprintf(own_cc, sizeof own_cc, "%s {src} -o {out}", quoted);
+        cc = own_cc;
+    }
     if (!cc) {
         if (on_path("bgicc"))
             cc = "bgicc {src} -o {out}";

@@ -40,6 +40,14 @@ check "literal --stdin alone" 2 "$B" check dda-line "$S/dda_right.c" --stdin "1 
 printf 'int main(void) { return 0 }\n' >"$T/broken.c"
 check "does not compile" 1 "$B" check dda-line "$T/broken.c" --cc "$CC"
 has "does not compile" "$T/out" "WRONG: it does not compile:"
+# No --cc, no bgicc on PATH, no barebgi.pc: the build tree's own bgicc (a
+# teacher trying bgilab before installing). Not in sanitizer builds, whose
+# library needs programs built with the sanitizer runtime.
+if [ -z "$CFLAGS" ]; then
+    check "own bgicc" 0 env PATH=/usr/bin:/bin PKG_CONFIG_PATH= PKG_CONFIG_LIBDIR=/nonexistent \
+        "$B" check dda-line "$S/dda_right.c"
+    has "own bgicc" "$T/out" "RIGHT"
+fi
 
 # ---- right programs ----
 check "DDA right" 0 run dda-line dda_right --out "$T/right.png"

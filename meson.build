@@ -48,6 +48,7 @@ public_inc = include_directories('include', 'include/turboc')
 # Each room's meson.build appends its files to these lists.
 lib_sources = []
 lib_deps = [m_dep, png_dep, thread_dep]
+subdir('src/base')
 subdir('src/canvas')
 subdir('src/raster')
 subdir('src/text')

@@ -9,7 +9,7 @@
 
 #include "barebgi.h"
 #include "ctx.h"
-#include "log.h"
+#include "../base/log.h"
 #include "../raster/raster.h"
 
 /* On every function that graphics.h, conio.h, dos.h or barebgi.h declares. */

@@ -23,7 +23,7 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "../input/input.h"
 
 #define SIG_RELEASE SIGUSR1

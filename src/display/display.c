@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "config.h"
-#include "../bgi/log.h"
+#include "../base/log.h"
 
 const bgi_backend_ops *const bgi_backends[] = {
 #if BAREBGI_HAVE_DRM

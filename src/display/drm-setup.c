@@ -1,7 +1,7 @@
 /* drm-setup.c - choosing card, connector, mode, CRTC and pixel format. */
 #include "drm-priv.h"
 
-#include "../bgi/log.h"
+#include "../base/log.h"
 
 #include <dirent.h>
 #include <drm_fourcc.h>

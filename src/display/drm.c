@@ -21,7 +21,7 @@
 #include <unistd.h>
 
 #include "drm-priv.h"
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "../console/console.h"
 
 /* ---- buffers ---- */

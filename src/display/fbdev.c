@@ -20,7 +20,7 @@
 #include <unistd.h>
 
 #include "convert.h"
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "../console/console.h"
 
 typedef struct fbdev {

@@ -32,7 +32,7 @@
 
 #include "convert.h"
 #include "term.h"
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "../input/restore.h"
 
 extern char **environ;

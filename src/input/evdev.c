@@ -45,7 +45,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "../console/console.h"
 #include "evdev.h"
 #include "input_int.h"

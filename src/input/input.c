@@ -12,7 +12,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "input_int.h"
 
 uint64_t bgi_input_now_ms(void)

@@ -14,7 +14,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "keymap.h"
 
 /* A descriptor of a virtual console that answers keyboard ioctls, or -1. */

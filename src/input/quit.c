@@ -8,7 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "../console/console.h"
 #include "input_int.h"
 #include "restore.h"

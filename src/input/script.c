@@ -18,7 +18,7 @@
 #include <string.h>
 #include <strings.h>
 
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "input_int.h"
 
 /* scan == 0: the plain byte `byte`; otherwise the extended key 0, scan. */

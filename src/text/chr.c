@@ -27,7 +27,7 @@
 
 #include "graphics.h"
 #include "text.h"
-#include "../bgi/log.h"
+#include "../base/log.h"
 
 #define FONT_HEADER 16
 

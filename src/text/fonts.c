@@ -36,7 +36,7 @@
 #include "config.h"
 #include "graphics.h"
 #include "text.h"
-#include "../bgi/log.h"
+#include "../base/log.h"
 #include "../filekind.h"
 
 static const struct {

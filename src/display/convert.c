@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "graphics.h"
-#include "../input/input.h"
+#include "cursor.h"
 
 _Static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
                "convert.c writes device pixels as little-endian words");

@@ -87,7 +87,7 @@ typedef struct bgi_cursor_drawn {
 /* The logical rectangle of the cursor shape with its hot spot at (x, y). */
 bgi_rect bgi_cursor_rect(int x, int y);
 /*
- * bgi_convert plus the cursor overlay (input.h's bgi_cursor_shape, each
+ * bgi_convert plus the cursor overlay (cursor.h's bgi_cursor_shape, each
  * shape pixel scale x scale device pixels, black 'X', white '.'): converts
  * r, re-converts from the page where *cur says the cursor was when it moved
  * or hid, and draws it at (x, y) when shown and r or the move touched it.

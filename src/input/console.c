@@ -252,10 +252,3 @@ bool bgi_input_cursor_unseen(bgi_input *in)
     pthread_mutex_unlock(&p->mouse.lock);
     return unseen;
 }
-
-/* A plain arrow: outline and fill, hot spot at the tip. */
-const char *const bgi_cursor_shape[BGI_CURSOR_H] = {
-    "X          ", "XX         ", "X.X        ", "X..X       ", "X...X      ", "X....X     ",
-    "X.....X    ", "X......X   ", "X.......X  ", "X........X ", "X.....XXXXX", "X..X..X    ",
-    "X.X X..X   ", "XX  X..X   ", "X    X..X  ", "      XX   ",
-};

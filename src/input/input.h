@@ -126,12 +126,9 @@ void bgi_input_emergency_restore(void);
 /* The mouse cursor for the present path: true when it is to be drawn, with
  * its hot spot in logical coordinates. *serial changes whenever it moves or
  * shows/hides (re-present then). The display draws it over what it sends
- * to the device (never into the canvas): bgi_cursor_shape rows, 'X' black
- * outline, '.' white, ' ' transparent, hot spot at (0,0). */
+ * to the device (never into the canvas), in the display's shape
+ * (src/display/cursor.h), its hot spot at (x, y). */
 bool bgi_input_cursor(bgi_input *in, int *x, int *y, unsigned *serial);
-#define BGI_CURSOR_W 11
-#define BGI_CURSOR_H 16
-extern const char *const bgi_cursor_shape[BGI_CURSOR_H];
 
 /* ---- for the BGI room: the WinBGIm mouse calls on a context's input ---- */
 

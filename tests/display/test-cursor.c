@@ -11,6 +11,7 @@
 
 #include "graphics.h"
 #include "display/convert.h"
+#include "display/cursor.h"
 #include "input/input.h"
 #include "check.h"
 #include "refpix.h"

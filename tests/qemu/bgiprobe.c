@@ -33,6 +33,7 @@
 #include "config.h"
 #include "graphics.h"
 #include "guest_user.h"
+#include "display/cursor.h"
 #include "display/display.h"
 #include "input/input.h"
 

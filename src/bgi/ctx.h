@@ -13,7 +13,7 @@
 #include "../canvas/canvas.h"
 #include "../display/display.h"
 #include "../input/input.h"
-#include "../input/textlayer.h"
+#include "../textlayer/textlayer.h"
 
 #define BGI_MAX_PAGES 4
 

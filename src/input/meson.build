@@ -1,4 +1,4 @@
-# The input room: key queue, sources, keymaps, mouse, text layer.
+# The input room: key queue, sources, keymaps, mouse.
 lib_sources += files(
   'keyq.c',
   'script.c',
@@ -14,7 +14,6 @@ lib_sources += files(
   'kbd.c',
   'mouse.c',
   'evdev.c',
-  'textlayer.c',
 )
 if evdev_dep.found()
   lib_deps += evdev_dep

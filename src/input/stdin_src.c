@@ -19,7 +19,7 @@
 #include <unistd.h>
 
 #include "input_int.h"
-#include "textlayer.h"
+#include "../textlayer/textlayer.h"
 
 /* Bytes stdio has read from fd 0 and not yet handed out. glibc exposes the
  * read pointers in FILE; elsewhere only poll(2) is consulted, which can miss

@@ -9,7 +9,6 @@ input_tests = {
   'kbd' : 'test-kbd.c',
   'mouse' : 'test-mouse.c',
   'uinput' : 'test-uinput.c',
-  'textlayer' : 'test-textlayer.c',
 }
 foreach name, src : input_tests
   exe = executable('test-input-' + name, src,

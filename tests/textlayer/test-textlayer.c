@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "input/textlayer.h"
+#include "textlayer/textlayer.h"
 #include "text/font8x8.h"
 
 static bgi_canvas page;

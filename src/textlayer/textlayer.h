@@ -19,8 +19,8 @@
  * window (conio's window(); at first the whole screen, 80x60 cells on
  * 640x480): text wraps and scrolls inside it. Colours are palette indices.
  */
-#ifndef BAREBGI_INPUT_TEXTLAYER_H
-#define BAREBGI_INPUT_TEXTLAYER_H
+#ifndef BAREBGI_TEXTLAYER_H
+#define BAREBGI_TEXTLAYER_H
 
 #include <stdbool.h>
 #include <stdio.h>

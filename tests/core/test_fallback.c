@@ -7,24 +7,12 @@
 #include <string.h>
 
 #include "check.h"
-
-static char logbuf[8192];
-
-static void capture(enum bgi_log_priority prio, const char *fmt, va_list ap)
-{
-    if (prio > BGI_LOG_INFO)
-        return;
-    size_t n = strlen(logbuf);
-    vsnprintf(logbuf + n, sizeof logbuf - n, fmt, ap);
-    n = strlen(logbuf);
-    if (n + 1 < sizeof logbuf)
-        strcpy(logbuf + n, "\n");
-}
+#include "../logcapture.h"
 
 /* initgraph/closegraph once in the environment given; the log they wrote. */
 static const char *run(const char *backend, const char *snapshot)
 {
-    logbuf[0] = 0;
+    reset_log();
     if (backend)
         setenv("BGI_BACKEND", backend, 1);
     else

@@ -12,27 +12,7 @@
 #include "config.h"
 #include "display/display.h"
 #include "check.h"
-
-static char logbuf[4096];
-static int loglines;
-
-static void capture(enum bgi_log_priority prio, const char *fmt, va_list ap)
-{
-    if (prio > BGI_LOG_INFO)
-        return;
-    size_t n = strlen(logbuf);
-    vsnprintf(logbuf + n, sizeof logbuf - n, fmt, ap);
-    n = strlen(logbuf);
-    if (n + 1 < sizeof logbuf)
-        strcpy(logbuf + n, "\n");
-    loglines++;
-}
-
-static void reset_log(void)
-{
-    logbuf[0] = 0;
-    loglines = 0;
-}
+#include "../logcapture.h"
 
 int main(void)
 {

@@ -2,7 +2,8 @@ project('barebgi', 'c',
   version : '0.1.0',
   license : 'MIT',
   meson_version : '>= 1.0',
-  default_options : ['c_std=c11', 'warning_level=2', 'buildtype=debugoptimized'])
+  default_options : ['c_std=c11', 'warning_level=2', 'buildtype=debugoptimized',
+                     'default_library=both'])
 
 cc = meson.get_compiler('c')
 
@@ -61,19 +62,54 @@ subdir('src/imageio')
 subdir('src/compat')
 
 mapfile = files('src/barebgi.sym')
-libbarebgi = both_libraries('barebgi', lib_sources,
-  link_whole : raster_cell_libs,
-  include_directories : [config_inc, public_inc],
-  dependencies : lib_deps,
+# default_library (meson's own option; 'both' when not given, as the Debian
+# package ships both) says what is built and installed: 'static' builds and
+# installs libbarebgi.a alone, 'shared' the .so alone. The tests, the QEMU
+# guest programs and the lab's internals need the static library's hidden
+# symbols, so a shared-only build makes an uninstalled static copy from the
+# shared library's own objects (nothing compiled twice). A static-only build
+# has no libbarebgi_shared (a disabler): the tests that need the .so (its
+# exported symbols, programs built with bgicc against it) are left out.
+lib_common = {
+  'link_whole' : raster_cell_libs,
+  'include_directories' : [config_inc, public_inc],
+  'dependencies' : lib_deps,
+}
+lib_shared_kw = {
   # -Bsymbolic-functions: graphics.h's wrappers call their bgi_ function
   # directly, not through the PLT (putpixel is called millions of times)
-  link_args : ['-Wl,--version-script=' + (meson.current_source_dir() / 'src/barebgi.sym'),
-               '-Wl,-Bsymbolic-functions'],
-  link_depends : mapfile,
-  version : '0.1.0',
-  install : true)
-barebgi_dep = declare_dependency(link_with : libbarebgi.get_shared_lib(), include_directories : public_inc)
-barebgi_static_dep = declare_dependency(link_with : libbarebgi.get_static_lib(),
+  'link_args' : ['-Wl,--version-script=' + (meson.current_source_dir() / 'src/barebgi.sym'),
+                 '-Wl,-Bsymbolic-functions'],
+  'link_depends' : mapfile,
+  'version' : '0.1.0',
+}
+default_library = get_option('default_library')
+if default_library == 'both'
+  libbarebgi = both_libraries('barebgi', lib_sources, kwargs : lib_common + lib_shared_kw,
+    install : true)
+  libbarebgi_shared = libbarebgi.get_shared_lib()
+  libbarebgi_static = libbarebgi.get_static_lib()
+elif default_library == 'shared'
+  libbarebgi = shared_library('barebgi', lib_sources, kwargs : lib_common + lib_shared_kw,
+    install : true)
+  libbarebgi_shared = libbarebgi
+  libbarebgi_static = static_library('barebgi-internal',
+    objects : libbarebgi.extract_all_objects(recursive : false),
+    link_whole : raster_cell_libs,
+    install : false)
+else
+  libbarebgi = static_library('barebgi', lib_sources, kwargs : lib_common, install : true)
+  libbarebgi_shared = disabler()
+  libbarebgi_static = libbarebgi
+endif
+# What programs of the build link as users do: the .so, else the .a with its dependencies.
+if default_library == 'static'
+  barebgi_dep = declare_dependency(link_with : libbarebgi_static, include_directories : public_inc,
+    dependencies : lib_deps)
+else
+  barebgi_dep = declare_dependency(link_with : libbarebgi_shared, include_directories : public_inc)
+endif
+barebgi_static_dep = declare_dependency(link_with : libbarebgi_static,
   include_directories : public_inc, dependencies : lib_deps)
 # In-tree users that need internal headers (tests, lab) link the static library.
 internal_inc = include_directories('src')
@@ -90,7 +126,9 @@ install_headers('include/turboc/iostream.h', 'include/turboc/fstream.h',
 install_headers('include/dialect/stdlib.h', subdir : 'barebgi/dialect')
 
 pkg = import('pkgconfig')
-pkg.generate(libbarebgi.get_shared_lib(),
+# From the installed library, whichever it is: its dependencies are
+# Requires.private/Libs.private, which `pkg-config --static` adds.
+pkg.generate(libbarebgi,
   name : 'barebgi',
   description : 'Borland BGI graphics (graphics.h, conio.h, dos.h) for the bare Linux console',
   # Lab programs use <math.h> without asking for -lm, as Turbo C needed nothing.

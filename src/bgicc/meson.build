@@ -14,7 +14,21 @@ if not fs.is_absolute(bgicc_bindir)
   endforeach
   bin_to_prefix = '/'.join(parts)
 endif
+# A static-only libbarebgi (default_library=static) needs its own
+# dependencies on the link line, as barebgi.pc's Requires give them.
+bgicc_static_libs = ''
+if get_option('default_library') == 'static'
+  bgicc_pc_mods = ['libpng']
+  foreach d : [[drm_dep, 'libdrm'], [chafa_dep, 'chafa'], [evdev_dep, 'libevdev']]
+    if d[0].found()
+      bgicc_pc_mods += d[1]
+    endif
+  endforeach
+  bgicc_static_libs = run_command(find_program('pkg-config'), '--libs', bgicc_pc_mods,
+    check : true).stdout().strip() + ' -pthread'
+endif
 bgicc_common = {
+  'STATIC_LIBS' : bgicc_static_libs,
   'VERSION' : meson.project_version(),
   'INCLUDEDIR' : get_option('includedir'),
   'LIBDIR' : get_option('libdir'),

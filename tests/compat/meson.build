@@ -93,14 +93,14 @@ foreach c : compat_cases
     args : [bgicc_tree, ppmcheck.full_path(), compat_golden, compat_work, c[0], src,
             c[1], c[2], c[3].to_string(), c[4]],
     env : compat_env,
-    depends : [libbarebgi.get_shared_lib(), ppmcheck],
+    depends : [libbarebgi_shared, ppmcheck],
     suite : 'compat', timeout : 180)
 endforeach
 
 # The calls one by one (internal state: the static library).
 compat_unit = executable('test-compat', 'test_compat.c',
   include_directories : [internal_inc, public_inc, config_inc],
-  link_with : libbarebgi.get_static_lib(), dependencies : lib_deps)
+  link_with : libbarebgi_static, dependencies : lib_deps)
 test('compat-calls', compat_unit, env : {'BGI_BACKEND' : 'memory'}, suite : 'compat')
 
 # bgicc itself, from the build tree and installed.
@@ -108,5 +108,5 @@ test('compat-bgicc', find_program('bgicc-test.sh'),
   args : [bgicc_tree, find_program('meson').full_path(), meson.project_build_root(),
           meson.current_build_dir() / 'bgicc-work'],
   env : compat_env,
-  depends : [libbarebgi.get_shared_lib(), libbarebgi.get_static_lib()],
+  depends : [libbarebgi_shared, libbarebgi_static],
   suite : 'compat', timeout : 300)

@@ -1,10 +1,11 @@
 #!/bin/sh
-# test_install.sh BUILDDIR PREFIX SYSCONFDIR - `meson install` into a
-# DESTDIR: the library (and its .so link), the headers, barebgi.pc, bgilab,
+# test_install.sh BUILDDIR PREFIX SYSCONFDIR DEFAULT_LIBRARY - `meson install`
+# into a DESTDIR: the library (the .a, the .so and its links, or both, as
+# default_library says), the headers, barebgi.pc, bgilab,
 # the kiosk's unit, user, settings and enable command, the man pages; and
 # the man pages format without a warning.
 set -eu
-build=$1 prefix=$2 sysconfdir=$3
+build=$1 prefix=$2 sysconfdir=$3 default_library=${4:-both}
 t=$(mktemp -d)
 trap 'rm -rf "$t"' EXIT
 fail=0
@@ -26,8 +27,17 @@ unit=$(find "$t/d" -name 'bgilab-kiosk@.service')
 users=$(find "$t/d" -path '*/sysusers.d/bgilab.conf')
 [ -n "$unit" ] && [ -n "$users" ] || bad "the unit or the sysusers file is missing"
 grep -q "^ExecStart=$prefix/bin/bgilab kiosk$" "$unit" || bad "ExecStart is not under $prefix: $(grep ExecStart "$unit")"
-[ -L "$libdir/libbarebgi.so" ] && [ -f "$libdir/libbarebgi.so.0.1.0" ] || bad "no libbarebgi.so link and library in $libdir"
-[ -L "$libdir/libbarebgi.so.0" ] || bad "no libbarebgi.so.0 (the soname)"
+if [ "$default_library" != static ]; then
+    [ -L "$libdir/libbarebgi.so" ] && [ -f "$libdir/libbarebgi.so.0.1.0" ] || bad "no libbarebgi.so link and library in $libdir"
+    [ -L "$libdir/libbarebgi.so.0" ] || bad "no libbarebgi.so.0 (the soname)"
+else
+    [ ! -e "$libdir/libbarebgi.so" ] || bad "default_library=static installed libbarebgi.so"
+fi
+if [ "$default_library" != shared ]; then
+    [ -f "$libdir/libbarebgi.a" ] || bad "no libbarebgi.a in $libdir (default_library=$default_library)"
+else
+    [ ! -e "$libdir/libbarebgi.a" ] || bad "default_library=shared installed libbarebgi.a"
+fi
 grep -q "^prefix=$prefix$" "$libdir/pkgconfig/barebgi.pc" || bad "barebgi.pc's prefix is not $prefix"
 # everything under the prefix (or the sysconfdir): nothing strewn elsewhere
 outside=$(cd "$t/d" && find . -type f | grep -v "^\.$prefix/" | grep -v "^\.$sysconfdir/" || true)

@@ -3,7 +3,7 @@
 foreach t : ['test_registry', 'test_raster', 'test_geometry', 'test_grade', 'test_views']
   exe = executable(t, t + '.c',
     include_directories : [lab_inc, public_inc],
-    link_with : [liblab, libbarebgi.get_static_lib()],
+    link_with : [liblab, libbarebgi_static],
     dependencies : lib_deps)
   test(t, exe, suite : 'lab', timeout : 60)
 endforeach
@@ -15,7 +15,7 @@ test('test_cli_input', find_program('test_cli_input.sh'), args : [bgilab.full_pa
 # The kiosk driven by key scripts (snapshots before every key).
 test_kiosk = executable('test_kiosk', 'test_kiosk.c',
   include_directories : [lab_inc, public_inc],
-  link_with : [liblab, libbarebgi.get_static_lib()],
+  link_with : [liblab, libbarebgi_static],
   dependencies : lib_deps)
 test('test_kiosk', test_kiosk, args : [bgilab.full_path()],
   depends : bgilab, suite : 'lab', timeout : 60)
@@ -24,12 +24,12 @@ test('test_check', find_program('test_check.sh'),
   args : [bgilab.full_path(), meson.current_source_dir() / 'students',
           meson.project_source_root() / 'include', meson.project_build_root(),
           get_option('b_sanitize') != 'none' ? '-fsanitize=' + get_option('b_sanitize') : ''],
-  depends : [bgilab, libbarebgi.get_shared_lib()], suite : 'lab', timeout : 240)
+  depends : [bgilab, libbarebgi_shared], suite : 'lab', timeout : 240)
 # /etc/bgilab/kiosk.conf: the parser, then the kiosk reading a file.
 test_kiosk_conf = executable('test_kiosk_conf', 'test_kiosk_conf.c', kiosk_conf_src,
   include_directories : [lab_inc, app_inc, public_inc],
   c_args : ['-DSHIPPED_CONF="' + (meson.project_source_root() / 'systemd/kiosk.conf') + '"'],
-  link_with : [liblab, libbarebgi.get_static_lib()],
+  link_with : [liblab, libbarebgi_static],
   dependencies : lib_deps)
 test('test_kiosk_conf', test_kiosk_conf, suite : 'lab', timeout : 60)
 test('test_kiosk_conf_run', find_program('test_kiosk_conf_run.sh'), args : [bgilab.full_path()],

@@ -23,20 +23,20 @@ if not qemu_opt.disabled() and host_machine.cpu_family() in qemu_configs and hos
   endif
   bgiprobe = executable('bgiprobe', 'bgiprobe.c',
     include_directories : [internal_inc, config_inc, public_inc],
-    objects : libbarebgi.get_static_lib().extract_all_objects(recursive : true),
+    objects : libbarebgi_static.extract_all_objects(recursive : true),
     dependencies : probe_deps,
     link_args : ['-static'])
   # A lab-style program using only graphics.h, as users write them.
   labdemo = executable('labdemo', 'labdemo.c',
     include_directories : [public_inc],
-    objects : libbarebgi.get_static_lib().extract_all_objects(recursive : true),
+    objects : libbarebgi_static.extract_all_objects(recursive : true),
     dependencies : probe_deps,
     link_args : ['-static'])
   # bgilab itself (its kiosk runs on the console), from liblab's objects.
   bgilab_static = executable('bgilab-static', bgilab_sources,
     c_args : bgilab_c_args,
     include_directories : [lab_inc, public_inc],
-    objects : [libbarebgi.get_static_lib().extract_all_objects(recursive : true),
+    objects : [libbarebgi_static.extract_all_objects(recursive : true),
                liblab.extract_all_objects(recursive : true)],
     dependencies : probe_deps,
     link_args : ['-static'])

@@ -6,7 +6,7 @@ foreach t : raster_tests
     exe = executable('test_raster_' + t + w[0], 'test_' + t + '.c',
       c_args : w[1],
       include_directories : [internal_inc, public_inc, config_inc],
-      link_with : libbarebgi.get_static_lib(),
+      link_with : libbarebgi_static,
       dependencies : lib_deps)
     test('raster_' + t + w[0], exe, suite : 'raster', timeout : 60)
   endforeach

@@ -6,7 +6,7 @@ text_test_env = ['BGI_FONTDIR=' + get_option('hershey_dir'), 'BGI_BACKEND=memory
 
 exe = executable('test_text_font8x8', 'test_font8x8.c', text_psf_src, 'tctx.c',
   include_directories : text_test_inc,
-  link_with : libbarebgi.get_static_lib(),
+  link_with : libbarebgi_static,
   dependencies : lib_deps + [dependency('zlib')])
 test('text_font8x8', exe, args : text_rom_args + [text_consolefont] + text_consolefont_supplements,
   suite : 'text')
@@ -14,7 +14,7 @@ test('text_font8x8', exe, args : text_rom_args + [text_consolefont] + text_conso
 foreach t : ['bitmap', 'jhf', 'stroke', 'api', 'borland']
   exe = executable('test_text_' + t, 'test_' + t + '.c', text_test_common,
     include_directories : text_test_inc,
-    link_with : libbarebgi.get_static_lib(),
+    link_with : libbarebgi_static,
     dependencies : lib_deps)
   test('text_' + t, exe, env : text_test_env, suite : 'text', timeout : 30)
 endforeach
@@ -26,7 +26,7 @@ endforeach
 text_chrgen_src = files('chrgen.c')
 text_mkchr = executable('mkchr', 'mkchr.c', text_chrgen_src,
   include_directories : text_test_inc,
-  link_with : libbarebgi.get_static_lib(),
+  link_with : libbarebgi_static,
   dependencies : lib_deps,
   install : false)
 text_trip_chr = custom_target('TRIP.CHR',
@@ -36,7 +36,7 @@ text_trip_chr = custom_target('TRIP.CHR',
 foreach t : ['chr', 'chrfiles']
   exe = executable('test_text_' + t, 'test_' + t + '.c', text_test_common, text_chrgen_src,
     include_directories : text_test_inc,
-    link_with : libbarebgi.get_static_lib(),
+    link_with : libbarebgi_static,
     dependencies : lib_deps)
   test('text_' + t, exe, args : [text_trip_chr], env : text_test_env, suite : 'text', timeout : 60)
 endforeach
@@ -44,6 +44,6 @@ endforeach
 # A font path that is a FIFO, a directory or a device: never blocks, says what it is.
 exe = executable('test_text_fifo', 'test_fifo.c',
   include_directories : text_test_inc,
-  link_with : libbarebgi.get_static_lib(),
+  link_with : libbarebgi_static,
   dependencies : lib_deps)
 test('text_fifo', exe, env : text_test_env, suite : 'text', timeout : 30)

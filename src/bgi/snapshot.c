@@ -1,22 +1,23 @@
 /*
- * snapshot.c - the visible page as the screen shows it, to PNG or PPM.
+ * snapshot.c - the visible page as the screen shows it, to PNG or PPM,
+ * written by the image-file room (src/imageio) as writeimagefile is.
  */
 #include <errno.h>
-#include <png.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
 #include "internal.h"
+#include "../imageio/imageio.h"
 
 static inline uint32_t cell_rgb(const uint32_t *lut, bgi_cell v)
 {
     return (v & BAREBGI_RGB_FLAG) ? (v & 0xffffffu) : lut[v & 0xffu];
 }
 
-static void row_rgb(struct bgi *g, int y, unsigned char *out)
+/* The visible page's row y as the screen shows it (a bgi_image_rows source). */
+static const unsigned char *row_rgb(void *ctx, int y, unsigned char *out)
 {
+    struct bgi *g = ctx;
     const uint32_t *lut = bgi_palette_lut(g);
     const bgi_canvas *page = &g->pages[g->visual];
     for (int x = 0; x < g->w; x++) {
@@ -25,44 +26,7 @@ static void row_rgb(struct bgi *g, int y, unsigned char *out)
         out[3 * x + 1] = (unsigned char)(c >> 8);
         out[3 * x + 2] = (unsigned char)c;
     }
-}
-
-static int write_ppm(struct bgi *g, FILE *f, unsigned char *row)
-{
-    fprintf(f, "P6\n%d %d\n255\n", g->w, g->h);
-    for (int y = 0; y < g->h; y++) {
-        row_rgb(g, y, row);
-        if (fwrite(row, 3, (size_t)g->w, f) != (size_t)g->w)
-            return -EIO;
-    }
-    return 0;
-}
-
-static int write_png(struct bgi *g, FILE *f, unsigned char *row)
-{
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    if (!png)
-        return -ENOMEM;
-    png_infop info = png_create_info_struct(png);
-    if (!info) {
-        png_destroy_write_struct(&png, NULL);
-        return -ENOMEM;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return -EIO;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)g->w, (png_uint_32)g->h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    for (int y = 0; y < g->h; y++) {
-        row_rgb(g, y, row);
-        png_write_row(png, row);
-    }
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return 0;
+    return out;
 }
 
 static bool ends_with(const char *s, const char *suffix)
@@ -85,17 +49,10 @@ BGI_EXPORT int bgi_snapshot_ctx(struct bgi *g, const char *path)
     int png = bgi_snapshot_format(path);
     if (png < 0)
         return -EINVAL; /* the name would say a format the bytes are not */
-    FILE *f = fopen(path, "wb");
-    if (!f)
-        return -errno;
-    unsigned char *row = malloc((size_t)g->w * 3);
-    int r = row ? 0 : -ENOMEM;
-    if (row)
-        r = png ? write_png(g, f, row) : write_ppm(g, f, row);
-    free(row);
-    if (fclose(f) != 0 && r == 0)
-        r = -EIO;
-    return r;
+    /* through the image room's writers, a row at a time; the reason of a
+     * failure is the caller's to say (closegraph: bgi_snapshot_lost) */
+    bgi_image_rows rows = { g->w, g->h, row_rgb, g };
+    return png ? bgi_png_write_rows(path, &rows, NULL, 0) : bgi_ppm_write_rows(path, &rows, NULL, 0);
 }
 
 BGI_EXPORT int bgi_snapshot(const char *path) { return bgi_snapshot_ctx(bgi_current(), path); }

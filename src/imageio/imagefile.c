@@ -160,15 +160,37 @@ BGI_EXPORT int bgi_image_save(const char *path, const struct bgi_rgb_image *im, 
     return bgi_image_say(err, errlen, -EINVAL, "%s: the name must end in .bmp, .png or .ppm", path);
 }
 
-int bgi_ppm_write(const char *path, const struct bgi_rgb_image *im, char *err, size_t errlen)
+static const unsigned char *image_row(void *ctx, int y, unsigned char *buf)
+{
+    const struct bgi_rgb_image *im = ctx;
+    (void)buf;
+    return im->rgb + (size_t)y * (size_t)im->w * 3;
+}
+
+bgi_image_rows bgi_image_as_rows(const struct bgi_rgb_image *im)
+{
+    return (bgi_image_rows){ im->w, im->h, image_row, (void *)im };
+}
+
+int bgi_ppm_write_rows(const char *path, const bgi_image_rows *src, char *err, size_t errlen)
 {
     FILE *f = fopen(path, "wb");
     if (!f)
         return bgi_image_say(err, errlen, -errno, "%s: %s", path, strerror(errno));
-    size_t n = (size_t)im->w * (size_t)im->h * 3;
-    bool ok = fprintf(f, "P6\n%d %d\n255\n", im->w, im->h) > 0 && fwrite(im->rgb, 1, n, f) == n;
-    int e = ok ? 0 : (errno ? errno : EIO);
+    unsigned char *buf = malloc((size_t)src->w * 3);
+    errno = 0;
+    bool ok = buf && fprintf(f, "P6\n%d %d\n255\n", src->w, src->h) > 0;
+    for (int y = 0; ok && y < src->h; y++)
+        ok = fwrite(src->row(src->ctx, y, buf), 3, (size_t)src->w, f) == (size_t)src->w;
+    int e = ok ? 0 : !buf ? ENOMEM : (errno ? errno : EIO);
+    free(buf);
     if (fclose(f) != 0 && ok)
         e = errno ? errno : EIO;
     return e ? bgi_image_say(err, errlen, -e, "%s: %s", path, strerror(e)) : 0;
+}
+
+int bgi_ppm_write(const char *path, const struct bgi_rgb_image *im, char *err, size_t errlen)
+{
+    bgi_image_rows rows = bgi_image_as_rows(im);
+    return bgi_ppm_write_rows(path, &rows, err, errlen);
 }

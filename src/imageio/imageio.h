@@ -23,8 +23,29 @@ int bgi_pnm_decode(const unsigned char *buf, size_t len, struct bgi_rgb_image *i
 /* Windows BMP: 1-, 4- and 8-bit (palette), 24- and 32-bit uncompressed, bottom-up or top-down. */
 int bgi_bmp_decode(const unsigned char *buf, size_t len, struct bgi_rgb_image *im, char *err, size_t errlen);
 
+/*
+ * The writers take a picture a row at a time, so that the snapshot of a
+ * large screen needs one row of memory, not a copy of the screen: row(ctx,
+ * y, buf) returns row y (w pixels, 8-bit R G B), either memory of its own
+ * or buf (w * 3 bytes) filled in. Rows are asked for top first, once each.
+ * They return 0, or a negative errno with one line in err (when not NULL):
+ * the file's own reason where there is one (-ENOSPC, -EISDIR, ...), else
+ * -EIO; -ENOMEM. Nothing is printed.
+ */
+typedef struct bgi_image_rows {
+    int w, h;
+    const unsigned char *(*row)(void *ctx, int y, unsigned char *buf);
+    void *ctx;
+} bgi_image_rows;
+/* 8-bit RGB, no colour-space chunk, libpng's default compression and filters. */
+int bgi_png_write_rows(const char *path, const bgi_image_rows *src, char *err, size_t errlen);
+/* P6, maxval 255. */
+int bgi_ppm_write_rows(const char *path, const bgi_image_rows *src, char *err, size_t errlen);
+/* The same, from an image in memory. */
 int bgi_png_write(const char *path, const struct bgi_rgb_image *im, char *err, size_t errlen);
 int bgi_ppm_write(const char *path, const struct bgi_rgb_image *im, char *err, size_t errlen);
+/* An image in memory as rows (for the writers above). */
+bgi_image_rows bgi_image_as_rows(const struct bgi_rgb_image *im);
 /* 24-bit bottom-up BMP, as WinBGIm's writeimagefile writes. */
 int bgi_bmp_write(const char *path, const struct bgi_rgb_image *im, char *err, size_t errlen);
 

@@ -37,20 +37,70 @@ static void first_line(const char *s, char *out, size_t len)
     snprintf(out, len, "%.*s", (int)n, s);
 }
 
+/* "x1=3 y1=4 points=1,2 3,4 5,6": a word without '=' continues the value
+ * before it (a list of points). */
 static int case_args(const struct lab_module *m, const char *params, struct lab_args *a)
 {
     if (lab_args_defaults(m, a) < 0)
         return -1;
-    char buf[256], err[256];
-    snprintf(buf, sizeof buf, "%s", params);
-    for (char *tok = strtok(buf, " "); tok; tok = strtok(NULL, " ")) {
-        char *eq = strchr(tok, '=');
-        if (!eq)
-            return -1;
-        *eq = '\0';
-        if (lab_args_set(a, tok, eq + 1, err, sizeof err) < 0) {
+    char name[64] = "", val[512] = "", err[256], buf[512];
+    snprintf(buf, sizeof buf, "%s ", params); /* the last word ends with ' ' too */
+    for (char *save = NULL, *tok = strtok_r(buf, " ", &save);; tok = strtok_r(NULL, " ", &save)) {
+        char *eq = tok ? strchr(tok, '=') : NULL;
+        if (tok && !eq) {
+            if (!name[0])
+                return -1;
+            size_t w = strlen(val);
+            snprintf(val + w, sizeof val - w, " %s", tok);
+            continue;
+        }
+        if (name[0] && lab_args_set(a, name, val, err, sizeof err) < 0) {
             fprintf(stderr, "bgilab: BUG: check case of %s: %s\n", m->name, err);
             return -1;
+        }
+        if (!tok)
+            return 0;
+        snprintf(name, sizeof name, "%.*s", (int)(eq - tok), tok);
+        snprintf(val, sizeof val, "%s", eq + 1);
+    }
+}
+
+/* The reference for a (the module's result unless the spec has its own). */
+static int spec_reference(const struct check_spec *spec, const struct lab_args *a, struct lab_result *r,
+                          struct lab_shape *also)
+{
+    also->kind = LAB_SHAPE_NONE;
+    return spec->reference ? spec->reference(a, r, also) : lab_run(a, r);
+}
+
+static int spec_grade(const struct check_spec *spec, const struct lab_image *shot,
+                      const struct lab_result *r, const struct lab_shape *also, struct lab_grade *g)
+{
+    if (spec->tol > 0)
+        return lab_grade_props(shot, r, spec->tol, also->kind == LAB_SHAPE_NONE ? NULL : also, g);
+    return lab_grade_run(shot, r, spec->fill, g);
+}
+
+/* Is a failing picture right for one of the spec's classic mistakes? */
+static int known_mistake(const struct check_spec *spec, const struct lab_image *shot,
+                         const struct lab_args *a, char *why, size_t len)
+{
+    for (const struct check_mistake *k = spec->mistakes; k && k->reason; k++) {
+        struct lab_args b = *a;
+        struct lab_result rb;
+        struct lab_shape also;
+        k->apply(&b);
+        if (spec_reference(spec, &b, &rb, &also) < 0) {
+            lab_result_free(&rb);
+            continue;
+        }
+        struct lab_grade g;
+        int ok = spec_grade(spec, shot, &rb, &also, &g) == 0 && g.pass;
+        lab_grade_free(&g);
+        lab_result_free(&rb);
+        if (ok) {
+            snprintf(why, len, "%s", k->reason);
+            return 1;
         }
     }
     return 0;
@@ -69,15 +119,16 @@ static int other_order(const struct check_spec *spec, const struct lab_image *sh
     for (char *alt = strtok_r(alts, "|", &save); alt; alt = strtok_r(NULL, "|", &save)) {
         struct lab_args b;
         struct lab_result rb;
+        struct lab_shape also;
         if (lab_args_defaults(lab_find(spec->module), &b) < 0 ||
             check_args_from_input(alt, input, &b) < 0)
             continue;
-        if (lab_run(&b, &rb) < 0) {
+        if (spec_reference(spec, &b, &rb, &also) < 0) {
             lab_result_free(&rb);
             continue;
         }
         struct lab_grade g;
-        int ok = lab_grade_run(shot, &rb, spec->fill, &g) == 0 && g.pass;
+        int ok = spec_grade(spec, shot, &rb, &also, &g) == 0 && g.pass;
         lab_grade_free(&g);
         lab_result_free(&rb);
         if (ok) {
@@ -97,10 +148,14 @@ static int other_order(const struct check_spec *spec, const struct lab_image *sh
 /* The spec's hint for a reason that starts with prefix, if any. */
 static const char *hint_for(const struct check_spec *spec, const char *reason)
 {
-    if (!strncmp(reason, "pixels are up to", 16))
+    if (!strncmp(reason, "pixels are up to", 16) || !strncmp(reason, "the line is not where", 21))
         return spec->drift_hint;
     if (!strncmp(reason, "the line stays flat", 19))
         return spec->flat_hint;
+    if (!strncmp(reason, "the circle has gaps", 19))
+        return spec->gap_hint;
+    if (!strncmp(reason, "the fill leaks", 14))
+        return spec->leak_hint;
     return NULL;
 }
 
@@ -116,15 +171,26 @@ static void join_reasons(const struct lab_grade *g, const struct check_spec *spe
     }
 }
 
-/* "{x1} {x2} {y1} {y2}\n" as a person reads it: "x1 x2 y1 y2". */
+/* "{x1} {x2} {y1} {y2}\n" as a person reads it: "x1 x2 y1 y2"; a list of
+ * points ("{points}") as "n x1 y1 ... xn yn", without n for "{points.xy}". */
 void check_order_text(const char *tmpl, char *out, size_t len)
 {
     size_t w = 0;
-    for (const char *s = tmpl; *s && w + 1 < len; s++)
-        if (*s == '\n')
+    for (const char *s = tmpl; *s && w + 1 < len; s++) {
+        const char *word = NULL;
+        if (!strncmp(s, "{points}", 8))
+            word = "n x1 y1 ... xn yn", s += 7;
+        else if (!strncmp(s, "{points.xy}", 11))
+            word = "x1 y1 ... xn yn", s += 10;
+        if (word)
+            w += (size_t)snprintf(out + w, len - w, "%s", word);
+        else if (*s == '\n')
             out[w++] = s[1] ? ' ' : '\0';
         else if (*s != '{' && *s != '}')
             out[w++] = *s;
+    }
+    if (w >= len)
+        w = len - 1;
     out[w] = '\0';
     while (w > 0 && out[w - 1] == ' ')
         out[--w] = '\0';
@@ -157,7 +223,8 @@ int check_program(const struct check_spec *spec, const struct lab_args *user, in
             return -1;
         }
         struct lab_result r;
-        if (lab_run(&a, &r) < 0) {
+        struct lab_shape also;
+        if (spec_reference(spec, &a, &r, &also) < 0) {
             fprintf(stderr, "bgilab check %s: %s\n", m->name, r.error);
             lab_result_free(&r);
             return -1;
@@ -176,8 +243,8 @@ int check_program(const struct check_spec *spec, const struct lab_args *user, in
         char err[300];
         if (run.timed_out)
             snprintf(reason, sizeof reason, "it did not finish within %u s: an endless loop (one that "
-                     "never reaches its end value, or waits for input that is not there)?",
-                     o->timeout_s);
+                     "never reaches its end value, or waits for input that is not there)?%s%s",
+                     o->timeout_s, spec->hang_hint ? " " : "", spec->hang_hint ? spec->hang_hint : "");
         else if (run.signal)
             snprintf(reason, sizeof reason, "it crashed (%s)%s%s", signal_text(run.signal),
                      said[0] ? "; its last words: " : "", said);
@@ -188,14 +255,15 @@ int check_program(const struct check_spec *spec, const struct lab_args *user, in
             snprintf(reason, sizeof reason, "its picture cannot be read: %s", err);
         else {
             struct lab_grade g;
-            if (lab_grade_run(&im, &r, spec->fill, &g) < 0) {
+            if (spec_grade(spec, &im, &r, &also, &g) < 0) {
                 lab_image_free(&im);
                 lab_result_free(&r);
                 fprintf(stderr, "bgilab check: out of memory\n");
                 return -1;
             }
             pass = g.pass;
-            if (!pass && other_order(spec, &im, input, reason, sizeof reason))
+            if (!pass && (known_mistake(spec, &im, &a, reason, sizeof reason) ||
+                          other_order(spec, &im, input, reason, sizeof reason)))
                 ;
             else
                 join_reasons(&g, spec, reason, sizeof reason);
@@ -269,8 +337,11 @@ static void spec_help(const struct check_spec *spec, FILE *f)
 {
     char in[128];
     check_order_text(spec->input, in, sizeof in);
-    fprintf(f, "bgilab check %s: the program reads %s (the manual's order) on its standard input\n"
-               "input sets:\n", spec->module, in);
+    fprintf(f, "bgilab check %s: the program reads %s (%s) on its standard input\n", spec->module, in,
+            check_spec_order(spec));
+    fprintf(f, "graded: %s\ninput sets:\n",
+            spec->graded ? spec->graded
+                         : "the reference's pixels exactly (a tie at x.5 either way), one connected path");
     for (int i = 0; i < CHECK_MAX_CASES && spec->cases[i].label; i++)
         fprintf(f, "  %-14s %s\n", spec->cases[i].label, spec->cases[i].params);
 }

@@ -13,6 +13,13 @@ struct check_case {
     const char *params; /* "x1=100 y1=400 x2=500 y2=60" */
 };
 
+/* A classic mistake a failing picture may be right for: apply() changes
+ * the inputs so that the reference makes the mistake too (check_ref.c). */
+struct check_mistake {
+    const char *reason;
+    void (*apply)(struct lab_args *a);
+};
+
 /* What checking one experiment needs (check_spec.c). */
 struct check_spec {
     const char *module; /* lab module name */
@@ -26,7 +33,27 @@ struct check_spec {
     const char *drift_hint;  /* appended when pixels stray from the ideal curve */
     const char *flat_hint;   /* appended when a sloping line stays flat */
     struct check_case cases[CHECK_MAX_CASES];
+    /* > 0: the pixels depend on the program's own step, so they are graded
+     * by properties (lab_grade_props) within this many pixels. */
+    double tol;
+    const char *gap_hint;  /* appended when a curve has gaps */
+    const char *leak_hint; /* appended when a fill leaks out */
+    const char *hang_hint; /* appended when the program does not finish */
+    /* The reference for inputs a (NULL: lab_run); also: what is drawn but
+     * not graded (the object before a transformation), else kind NONE. */
+    int (*reference)(const struct lab_args *a, struct lab_result *r, struct lab_shape *also);
+    const struct check_mistake *mistakes; /* ended by { NULL, NULL } */
+    /* Whose order input is (NULL: "the manual's order"), and how the
+     * picture is graded, for --help (NULL: the reference's exact pixels). */
+    const char *order_note, *graded;
 };
+/* check_spec_order - spec's order_note or "the manual's order". */
+const char *check_spec_order(const struct check_spec *spec);
+
+/* References and mistakes of the experiments that need their own (check_ref.c). */
+int check_ref_seed_fill(const struct lab_args *a, struct lab_result *r, struct lab_shape *also);
+int check_ref_rotation(const struct lab_args *a, struct lab_result *r, struct lab_shape *also);
+extern const struct check_mistake check_rotation_mistakes[];
 
 const struct check_spec *check_spec_find(const char *module);
 /* check_order_text - "{x1} {x2} {y1} {y2}\n" as a person reads it: "x1 x2 y1 y2". */

@@ -173,8 +173,8 @@ int check_one(const struct check_spec *spec, const struct lab_args *a, int user_
     char exe[4200], err[600];
     char in[128];
     check_order_text(o->input ? o->input : spec->input, in, sizeof in);
-    printf("bgilab check %s %s (input: %s%s)\n", spec->module, prog, in,
-           o->input ? "" : ", the manual's order");
+    printf("bgilab check %s %s (input: %s%s%s)\n", spec->module, prog, in, o->input ? "" : ", ",
+           o->input ? "" : check_spec_order(spec));
     if (prepare(prog, cc, o->workdir, exe, sizeof exe, err, sizeof err) < 0) {
         printf("WRONG: %s\n", err);
         return 1;

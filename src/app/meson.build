@@ -5,7 +5,7 @@
 kiosk_conf_src = files('kiosk_conf.c')
 app_inc = include_directories('.')
 bgilab_sources = files('main.c', 'cli.c', 'render.c', 'play.c', 'kiosk.c',
-  'check.c', 'check_spec.c', 'check_run.c', 'check_pic.c', 'check_class.c',
+  'check.c', 'check_spec.c', 'check_ref.c', 'check_run.c', 'check_pic.c', 'check_class.c',
   'screen.c', 'report.c', 'ui.c') + kiosk_conf_src
 bgilab_sources += files('args.c')
 # the kiosk's settings file (systemd/kiosk.conf installs there)

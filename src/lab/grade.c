@@ -75,11 +75,36 @@ double lab_ideal_distance(const struct lab_shape *s, int x, int y)
         double k = hypot(ex / s->rx, ey / s->ry);
         return k > 0 ? fabs(1 - 1 / k) * hypot(ex, ey) : s->rx < s->ry ? s->rx : s->ry;
     }
-    case LAB_SHAPE_POLYGON:
+    case LAB_SHAPE_POLYGON: {
+        double best = -1;
+        for (int i = 0; i < s->n; i++) {
+            int j = (i + 1) % s->n;
+            double ax = s->xy[2 * i], ay = s->xy[2 * i + 1], bx = s->xy[2 * j], by = s->xy[2 * j + 1];
+            double ex = bx - ax, ey = by - ay, l2 = ex * ex + ey * ey;
+            double t = l2 > 0 ? ((x - ax) * ex + (y - ay) * ey) / l2 : 0;
+            t = t < 0 ? 0 : t > 1 ? 1 : t;
+            double d = hypot(x - (ax + t * ex), y - (ay + t * ey));
+            if (best < 0 || d < best)
+                best = d;
+        }
+        return best < 0 ? 0 : best;
+    }
     case LAB_SHAPE_NONE:
         break;
     }
     return 0;
+}
+
+/* Is the centre of pixel (x, y) inside polygon s (even-odd)? */
+static int inside_polygon(const struct lab_shape *s, double x, double y)
+{
+    int in = 0;
+    for (int i = 0, j = s->n - 1; i < s->n; j = i++) {
+        double xi = s->xy[2 * i], yi = s->xy[2 * i + 1], xj = s->xy[2 * j], yj = s->xy[2 * j + 1];
+        if ((yi > y) != (yj > y) && x < xi + (y - yi) * (xj - xi) / (yj - yi))
+            in = !in;
+    }
+    return in;
 }
 
 /* Connected pieces of mask (value 1) with 4 or 8 neighbours; label[] gets
@@ -168,14 +193,152 @@ static void match_ties(struct lab_grade *g, const struct lab_shape *ideal)
         }
 }
 
-int lab_grade_run(const struct lab_image *shot, const struct lab_result *ref, int fill,
-                  struct lab_grade *g)
+/* How lab_grade_run and lab_grade_props grade. */
+struct how {
+    int fill;
+    double tol;                 /* > 0: by properties */
+    const struct lab_shape *also;
+};
+
+/* Fill grading's allowances and counts (see grade.h): a centre on an edge
+ * is a tie, an interior pixel under another colour's outline is covered;
+ * wrong pixels are sorted into those at the spans' ends, on the outline,
+ * and far outside (a leak). */
+static void fill_marks(struct lab_grade *g, const struct lab_image *shot, const struct lab_shape *poly,
+                       unsigned bg)
 {
+    int w = g->w, h = g->h;
+    if (poly->kind != LAB_SHAPE_POLYGON || poly->n < 3)
+        return;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            unsigned char *m = &g->map[y * w + x];
+            if (*m != LAB_MARK_MISSING && *m != LAB_MARK_EXTRA)
+                continue;
+            double d = lab_ideal_distance(poly, x, y);
+            if (d <= TIE_EPS) { /* on an edge: either way is right */
+                if (*m == LAB_MARK_MISSING)
+                    g->missing--;
+                else
+                    g->extra--;
+                *m = *m == LAB_MARK_MISSING ? LAB_MARK_NONE : LAB_MARK_TIE;
+                g->ties++;
+                continue;
+            }
+            if (*m == LAB_MARK_MISSING && d <= 0.5 + TIE_EPS && rgb_at(shot, x, y) != bg) {
+                *m = LAB_MARK_NONE; /* the outline, drawn over the fill */
+                g->missing--;
+                g->covered++;
+                continue;
+            }
+            if (*m == LAB_MARK_EXTRA && !inside_polygon(poly, x, y)) {
+                g->on_outline += d <= 0.5 + TIE_EPS;
+                g->leaked += d > 1.5;
+            }
+        }
+    /* A wrong pixel whose row neighbour is on the other side of the outline
+     * is at a span's left or right end; one on a vertex's row is where a
+     * vertex may be counted twice. */
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            int m = g->map[y * w + x];
+            if (m != LAB_MARK_MISSING && m != LAB_MARK_EXTRA)
+                continue;
+            int in = inside_polygon(poly, x, y);
+            /* (a neighbour on an edge counts as inside: it may be filled) */
+            int lin = inside_polygon(poly, x - 1, y) || lab_ideal_distance(poly, x - 1, y) <= TIE_EPS;
+            int rin = inside_polygon(poly, x + 1, y) || lab_ideal_distance(poly, x + 1, y) <= TIE_EPS;
+            g->span_left += in ? !lin : rin;
+            g->span_right += in ? !rin : lin;
+            for (int i = 0; i < poly->n; i++)
+                if (lab_iround(poly->xy[2 * i + 1]) == y) {
+                    g->vertex_rows++;
+                    break;
+                }
+        }
+}
+
+/* Property grading (lab_grade_props): marks from distances, not identity. */
+static void props_marks(struct lab_grade *g, const unsigned char *R, const unsigned char *G,
+                        const struct lab_shape *ideal, const struct how *how)
+{
+    int w = g->w, h = g->h;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t i = (size_t)y * w + x;
+            if (!G[i])
+                continue;
+            double d = lab_ideal_distance(ideal, x, y);
+            if (d <= how->tol + TIE_EPS) {
+                g->map[i] = LAB_MARK_OK;
+                continue;
+            }
+            if (how->also && lab_ideal_distance(how->also, x, y) <= how->tol + TIE_EPS) {
+                g->map[i] = LAB_MARK_OTHER; /* the object before the transformation */
+                g->drawn--;
+                g->other++;
+                continue;
+            }
+            if (d > g->max_off)
+                g->max_off = d;
+            g->map[i] = LAB_MARK_EXTRA;
+            g->extra++;
+            if (ideal->kind == LAB_SHAPE_ELLIPSE) {
+                int in = hypot(x - ideal->cx, y - ideal->cy) < ideal->rx;
+                g->off_in += in;
+                g->off_out += !in;
+            }
+        }
+    /* Every reference pixel has a graded one within one pixel: no gaps. */
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            if (!R[y * w + x] || G[y * w + x])
+                continue;
+            int near = 0;
+            for (int k = 0; k < 9 && !near; k++) {
+                int qx = x + k % 3 - 1, qy = y + k / 3 - 1;
+                near = qx >= 0 && qy >= 0 && qx < w && qy < h && G[qy * w + qx] &&
+                       g->map[qy * w + qx] == LAB_MARK_OK;
+            }
+            if (!near) {
+                g->map[y * w + x] = LAB_MARK_MISSING;
+                g->missing++;
+            }
+        }
+    /* A circle's eight mirror images about its (whole-pixel) centre. */
+    if (ideal->kind == LAB_SHAPE_ELLIPSE && ideal->rx == ideal->ry) {
+        int cx = (int)ideal->cx, cy = (int)ideal->cy;
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                if (g->map[y * w + x] != LAB_MARK_OK)
+                    continue;
+                int ex = x - cx, ey = y - cy, bad = 0;
+                for (int s = 1; s < 8 && !bad; s++) {
+                    int mx = s & 4 ? ey : ex, my = s & 4 ? ex : ey;
+                    mx = s & 1 ? -mx : mx;
+                    my = s & 2 ? -my : my;
+                    int found = 0;
+                    for (int k = 0; k < 9 && !found; k++) {
+                        int qx = cx + mx + k % 3 - 1, qy = cy + my + k / 3 - 1;
+                        found = qx < 0 || qy < 0 || qx >= w || qy >= h || G[qy * w + qx];
+                    }
+                    bad = !found;
+                }
+                g->asym += bad;
+            }
+    }
+}
+
+static int grade(const struct lab_image *shot, const struct lab_result *ref, const struct how *how,
+                 struct lab_grade *g)
+{
+    int fill = how->fill;
     memset(g, 0, sizeof *g);
     int w = shot->w, h = shot->h;
     size_t n = (size_t)w * h;
     g->w = w;
     g->h = h;
+    g->tol = how->tol;
     g->bbox[0] = g->bbox[1] = 1;
     g->bbox[2] = g->bbox[3] = 0; /* empty */
     unsigned char *R = calloc(n, 1), *G = calloc(n, 1);
@@ -200,13 +363,25 @@ int lab_grade_run(const struct lab_image *shot, const struct lab_result *ref, in
             tally_add(&all, rgb_at(shot, x, y));
     unsigned bg = 0;
     tally_top(&all, &bg);
+    /* The screen starts black: a fill that leaked over most of it is still
+     * the shape, on the black that is left. */
+    for (int i = 0; fill && i < all.n; i++)
+        if (all.val[i] == 0 && all.count[i] * 100 >= (long)n)
+            bg = 0;
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             unsigned c = rgb_at(shot, x, y);
-            if (c != bg && near_mask(R, w, h, x, y))
+            /* a fill's colour is the one on its pixels (an outline next to
+             * a thin interior may outnumber it) */
+            if (c != bg && (fill ? R[y * w + x] : near_mask(R, w, h, x, y)))
                 tally_add(&on, c);
         }
     int have = tally_top(&on, &g->color);
+    if (fill && !have && bg != 0) { /* filled all over: the fill is the commonest colour */
+        g->color = bg;
+        have = 1;
+        bg = 0;
+    }
     long nonbg = 0;
     for (size_t i = 0; i < n; i++) {
         unsigned c = rgb_at(shot, (int)(i % w), (int)(i / w));
@@ -243,6 +418,11 @@ int lab_grade_run(const struct lab_image *shot, const struct lab_result *ref, in
             size_t i = (size_t)y * w + x;
             if (G[i])
                 bbox_add(g, x, y);
+            if (how->tol > 0) {
+                if (!G[i] && rgb_at(shot, x, y) != bg)
+                    g->map[i] = LAB_MARK_OTHER;
+                continue;
+            }
             if (G[i] && !fill) {
                 double d = lab_ideal_distance(&ref->ideal, x, y);
                 if (d > g->max_off)
@@ -259,9 +439,15 @@ int lab_grade_run(const struct lab_image *shot, const struct lab_result *ref, in
             } else if (rgb_at(shot, x, y) != bg)
                 g->map[i] = LAB_MARK_OTHER;
         }
-    if (!fill)
+    if (how->tol > 0)
+        props_marks(g, R, G, &ref->ideal, how);
+    else if (fill)
+        fill_marks(g, shot, &ref->ideal, bg);
+    else
         match_ties(g, &ref->ideal);
     g->pass = g->missing == 0 && g->extra == 0 && g->ref_pixels > 0;
+    if (how->tol > 0)
+        g->pass = g->pass && g->connected8 && g->asym == 0;
     lab_grade_explain(g, &ref->ideal, fill);
     rc = 0;
 out:
@@ -273,6 +459,20 @@ out:
         g->map = NULL;
     }
     return rc;
+}
+
+int lab_grade_run(const struct lab_image *shot, const struct lab_result *ref, int fill,
+                  struct lab_grade *g)
+{
+    struct how how = { fill, 0, NULL };
+    return grade(shot, ref, &how, g);
+}
+
+int lab_grade_props(const struct lab_image *shot, const struct lab_result *ref, double tol,
+                    const struct lab_shape *also, struct lab_grade *g)
+{
+    struct how how = { 0, tol > 0 ? tol : 0.5, also };
+    return grade(shot, ref, &how, g);
 }
 
 void lab_grade_free(struct lab_grade *g)

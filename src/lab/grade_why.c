@@ -253,29 +253,154 @@ static void explain_circle(struct lab_grade *g, const struct lab_shape *s)
     if (gone > 0)
         lab_grade_reason(g, "%d of the 8 octants are not drawn (%s, counter-clockwise from +x): plot all eight symmetric points "
                          "(xc+-x, yc+-y) and (xc+-y, yc+-x)", gone, list);
-    if (drawn > 0) {
+    /* The means say little of a circle the screen's edge cuts. */
+    int whole = s->cx - s->rx >= 0 && s->cy - s->ry >= 0 && s->cx + s->rx < g->w && s->cy + s->ry < g->h;
+    if (drawn > 0 && whole) {
         double mean = sum_r / drawn - s->rx;
-        if (fabs(mean) >= 0.75)
+        /* (graded by properties, a radius that drifts is said as pixels
+         * inside or outside the circle, with the spec's hint) */
+        if (fabs(mean) >= 0.75 && g->tol == 0)
             lab_grade_reason(g, "the radius is about %.1f, not %g: does the loop start at y = r?",
                              sum_r / drawn, s->rx);
         double ox = sum_x / drawn - s->cx, oy = sum_y / drawn - s->cy;
-        if (gone == 0 && hypot(ox, oy) >= 1)
+        if (gone == 0 && hypot(ox, oy) >= (g->tol > 0 ? 2 : 1))
             lab_grade_reason(g, "the circle is centred at about (%.0f,%.0f), not (%g,%g): the centre "
                              "is added wrongly to the symmetric points?",
                              sum_x / drawn, sum_y / drawn, s->cx, s->cy);
     }
-    if (!g->connected8 && gone == 0)
+    if (!g->connected8 && gone == 0 && g->tol > 0)
+        lab_grade_reason(g, "the circle has gaps: consecutive points are more than one pixel apart");
+    else if (!g->connected8 && gone == 0)
         lab_grade_reason(g, "the circle has gaps: the loop stops before x reaches y, or its step is "
                          "more than one pixel");
-    if (g->nreasons == 0 && g->max_off > 0.5 + EPS)
+    if (g->nreasons == 0 && g->max_off > 0.5 + EPS && g->tol == 0)
         lab_grade_reason(g, "pixels are up to %.1f px off the ideal circle (at most 0.5 is right)",
                          g->max_off);
+}
+
+/* A fill: what is missing or extra, and where, as the spans a scan-line
+ * program or the region a seed fill paints. */
+static void explain_fill(struct lab_grade *g)
+{
+    char at[32], rows[120];
+    if (g->drawn == 0) {
+        lab_grade_reason(g, "nothing is filled where the polygon's interior is%s",
+                         g->other ? " (what it drew is elsewhere: see the picture)" : "");
+        return;
+    }
+    if (g->leaked > 0) {
+        first_of(g, LAB_MARK_EXTRA, at, sizeof at);
+        lab_grade_reason(g, "the fill leaks out of the polygon: %d pixels outside it are filled, the "
+                         "first at %s", g->extra, at);
+        return;
+    }
+    int wrong = g->missing + g->extra, explained = 0;
+    if (wrong > 0 && g->vertex_rows == wrong) {
+        lab_grade_reason(g, "every wrong pixel is on the row of a vertex: a vertex is counted twice? an "
+                         "edge covers ymin <= y < ymax, so where two edges meet only one crosses");
+        explained = 1;
+    } else if (wrong > 0 && (g->span_left * 10 >= wrong * 9 || g->span_right * 10 >= wrong * 9)) {
+        const char *side = g->span_left * 10 >= wrong * 9 ? "left" : "right";
+        if (g->missing == 0)
+            lab_grade_reason(g, "%d pixels just beyond the %s ends of the spans are filled: a span runs "
+                             "from ceil(x left) up to the last pixel centre before x right (is a "
+                             "crossing truncated with (int)?)", g->extra, side);
+        else if (g->extra == 0)
+            lab_grade_reason(g, "%d pixels at the %s ends of the spans are not filled: a span runs from "
+                             "ceil(x left) up to the last pixel centre before x right", g->missing, side);
+        else
+            lab_grade_reason(g, "the spans' %s ends are wrong (%d pixels filled outside, %d inside not "
+                             "filled): a span runs from ceil(x left) up to the last centre before x "
+                             "right", side, g->extra, g->missing);
+        explained = 1;
+    }
+    if (explained) {
+        first_of(g, g->extra ? LAB_MARK_EXTRA : LAB_MARK_MISSING, at, sizeof at);
+        runs_of(g, g->extra ? LAB_MARK_EXTRA : LAB_MARK_MISSING, 0, rows, sizeof rows);
+        lab_grade_reason(g, "the first at %s (rows %s)", at, rows);
+        return;
+    }
+    if (g->missing > 0) {
+        runs_of(g, LAB_MARK_MISSING, 0, rows, sizeof rows);
+        first_of(g, LAB_MARK_MISSING, at, sizeof at);
+        lab_grade_reason(g, "%d interior pixels are not filled, the first at %s (rows %s)", g->missing,
+                         at, rows);
+    }
+    if (g->extra > 0) {
+        runs_of(g, LAB_MARK_EXTRA, 0, rows, sizeof rows);
+        first_of(g, LAB_MARK_EXTRA, at, sizeof at);
+        if (g->on_outline == g->extra)
+            lab_grade_reason(g, "%d pixels on the outline, outside the interior, are filled, the first "
+                             "at %s: the outline is drawn in the fill colour? draw it in another colour "
+                             "(or not at all)", g->extra, at);
+        else
+            lab_grade_reason(g, "%d pixels outside the interior are filled, the first at %s (rows %s)",
+                             g->extra, at, rows);
+    }
+}
+
+/* A curve graded by properties (lab_grade_props). */
+static void explain_props(struct lab_grade *g, const struct lab_shape *s)
+{
+    int circle = s->kind == LAB_SHAPE_ELLIPSE && s->rx == s->ry;
+    const char *what = circle ? "circle" : "line";
+    if (g->drawn == 0) {
+        if (circle)
+            lab_grade_reason(g, "nothing is drawn on or next to the circle of centre (%g,%g) and radius %g%s",
+                             s->cx, s->cy, s->rx,
+                             g->other ? " (what it drew is elsewhere: see the picture)" : "");
+        else
+            lab_grade_reason(g, "nothing is drawn on or next to the line from (%.0f,%.0f) to (%.0f,%.0f)%s",
+                             s->x1, s->y1, s->x2, s->y2,
+                             g->other ? " (what it drew is elsewhere: see the picture)" : "");
+        return;
+    }
+    if (circle)
+        explain_circle(g, s);
+    else if (g->extra * 2 > g->drawn || g->missing * 2 > g->ref_pixels) {
+        char far[80] = "";
+        if (g->extra > 0)
+            snprintf(far, sizeof far, ", and %d drawn pixels are farther than %.1f px from it", g->extra,
+                     g->tol);
+        lab_grade_reason(g, "the line is not where it belongs, from (%.0f,%.0f) to (%.0f,%.0f): %d of its "
+                         "%d pixels have nothing drawn within a pixel%s", s->x1, s->y1, s->x2, s->y2,
+                         g->missing, g->ref_pixels, far);
+        return;
+    }
+    if (g->extra > 0 && (!circle || g->nreasons == 0)) {
+        if (circle && g->off_in > 0 && g->off_out == 0)
+            lab_grade_reason(g, "pixels are up to %.1f px inside the ideal circle (at most %.2g is right)",
+                             g->max_off, g->tol);
+        else if (circle && g->off_out > 0 && g->off_in == 0)
+            lab_grade_reason(g, "pixels are up to %.1f px outside the ideal circle (at most %.2g is right)",
+                             g->max_off, g->tol);
+        else
+            lab_grade_reason(g, "pixels are up to %.1f px off the ideal %s (at most %.2g is right)",
+                             g->max_off, what, g->tol);
+    }
+    if (g->missing > 0 && g->connected8 && g->nreasons == 0) {
+        /* one piece, yet a part not covered: a gap a closed curve goes round */
+        char where[120];
+        runs_of(g, LAB_MARK_MISSING, 1, where, sizeof where);
+        if (circle)
+            lab_grade_reason(g, "the circle has gaps at %s: consecutive points are more than one pixel "
+                             "apart", where);
+        else
+            lab_grade_reason(g, "parts of the line are not drawn, at %s", where);
+    }
+    if (circle && g->asym > 0 && g->nreasons == 0)
+        lab_grade_reason(g, "the circle is not symmetric about its centre: %d pixels have no mirror "
+                         "image; plot the eight points (xc+-x, yc+-y) and (xc+-y, yc+-x)", g->asym);
 }
 
 void lab_grade_explain(struct lab_grade *g, const struct lab_shape *ideal, int fill)
 {
     if (g->pass) {
-        if (g->ties)
+        if (g->covered)
+            lab_grade_reason(g, "an outline drawn over the fill covers %d interior pixels", g->covered);
+        if (g->ties && fill)
+            lab_grade_reason(g, "%d centres exactly on an edge (either way is right)", g->ties);
+        else if (g->ties)
             lab_grade_reason(g, "%d pixel%s chosen the other way at exact ties (x.5), which is as "
                              "close to the ideal curve", g->ties, g->ties == 1 ? "" : "s");
         return;
@@ -286,18 +411,11 @@ void lab_grade_explain(struct lab_grade *g, const struct lab_shape *ideal, int f
         return;
     }
     if (fill) {
-        char at[32];
-        if (g->drawn == 0)
-            lab_grade_reason(g, "nothing is filled where the polygon's interior is");
-        if (g->missing > 0 && g->drawn > 0) {
-            first_of(g, LAB_MARK_MISSING, at, sizeof at);
-            lab_grade_reason(g, "%d interior pixels are not filled, the first at %s", g->missing, at);
-        }
-        if (g->extra > 0) {
-            first_of(g, LAB_MARK_EXTRA, at, sizeof at);
-            lab_grade_reason(g, "%d pixels outside the interior are filled, the first at %s: a span "
-                             "runs from ceil(x left) to floor(x right)", g->extra, at);
-        }
+        explain_fill(g);
+        return;
+    }
+    if (g->tol > 0) {
+        explain_props(g, ideal);
         return;
     }
     if (ideal->kind == LAB_SHAPE_LINE)

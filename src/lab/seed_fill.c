@@ -35,25 +35,26 @@ static const struct lab_param params[] = {
     { "height", LAB_INT, 4, MAXH, "16", NULL, "grid height", 0, 0 },
 };
 
-/* An 8-connected line between two pixels (Bresenham, as experiment 3). */
+/* An 8-connected line between two pixels, the very pixels graphics.h's
+ * line() draws (src/raster/line.c): along the major axis u, oriented so
+ * that u grows, the minor coordinate is the ideal one rounded to nearest,
+ * ties toward larger v. A student's program draws its boundary with
+ * line(), so the region to fill is the same as here. */
 static void border_line(unsigned char *g, int w, int h, int x0, int y0, int x1, int y1)
 {
-    int dx = abs(x1 - x0), dy = -abs(y1 - y0), sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-    int err = dx + dy;
-    for (;;) {
-        if (x0 >= 0 && x0 < w && y0 >= 0 && y0 < h)
-            g[y0 * w + x0] = BORDER;
-        if (x0 == x1 && y0 == y1)
-            break;
-        int e2 = 2 * err;
-        if (e2 >= dy) {
-            err += dy;
-            x0 += sx;
-        }
-        if (e2 <= dx) {
-            err += dx;
-            y0 += sy;
-        }
+    int xmajor = abs(x1 - x0) >= abs(y1 - y0);
+    int u0 = xmajor ? x0 : y0, v0 = xmajor ? y0 : x0, u1 = xmajor ? x1 : y1, v1 = xmajor ? y1 : x1;
+    if (u0 > u1) {
+        int tu = u0, tv = v0;
+        u0 = u1, v0 = v1, u1 = tu, v1 = tv;
+    }
+    long du = u1 - u0, dv = labs((long)v1 - v0), sv = v1 < v0 ? -1 : 1;
+    for (long t = 0; t <= du; t++) {
+        long m = du ? (2 * t * dv + du - (sv < 0)) / (2 * du) : 0;
+        int u = (int)(u0 + t), v = (int)(v0 + sv * m);
+        int x = xmajor ? u : v, y = xmajor ? v : u;
+        if (x >= 0 && x < w && y >= 0 && y < h)
+            g[y * w + x] = BORDER;
     }
 }
 

@@ -24,7 +24,7 @@ static const struct lab_param params[] = {
       "translate|rotate|rotate-pivot|scale|scale-fixed|reflect-x|reflect-y|reflect-origin|"
       "reflect-yx|reflect-line|shear-x|shear-y|composite",
       "the transformation (composite: translate, then rotate about the origin, then scale)", 0, 0 },
-    { "points", LAB_POINTS, -300, 300, "20,20 120,20 120,80 70,120 20,80", NULL,
+    { "points", LAB_POINTS, -1000, 1000, "20,20 120,20 120,80 70,120 20,80", NULL,
       "the object's vertices (mathematical axes, origin at the screen centre)", 1, LAB_MAX_POINTS },
     { "tx", LAB_REAL, -300, 300, "100", NULL, "translation along x", 0, 0 },
     { "ty", LAB_REAL, -300, 300, "50", NULL, "translation along y", 0, 0 },
@@ -32,8 +32,8 @@ static const struct lab_param params[] = {
       "rotation angle in degrees, counter-clockwise (reflect-line: direction of the line)", 0, 0 },
     { "sx", LAB_REAL, -10, 10, "1.5", NULL, "scale factor along x", 0, 0 },
     { "sy", LAB_REAL, -10, 10, "0.5", NULL, "scale factor along y", 0, 0 },
-    { "px", LAB_REAL, -300, 300, "20", NULL, "pivot / fixed point x (reflect-line: a point of the line)", 0, 0 },
-    { "py", LAB_REAL, -300, 300, "20", NULL, "pivot / fixed point y", 0, 0 },
+    { "px", LAB_REAL, -1000, 1000, "20", NULL, "pivot / fixed point x (reflect-line: a point of the line)", 0, 0 },
+    { "py", LAB_REAL, -1000, 1000, "20", NULL, "pivot / fixed point y", 0, 0 },
     { "sh", LAB_REAL, -10, 10, "0.5", NULL, "shear factor (shx for shear-x, shy for shear-y)", 0, 0 },
 };
 

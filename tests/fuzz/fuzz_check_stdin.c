@@ -5,7 +5,8 @@
  *
  * Input: the template, a NUL, the text (the rest). Beyond no crash: a
  * template that fills in must read its own text back to the same values
- * (filled in again, the same text), whatever the module.
+ * (filled in again, the same text), whatever the module, lists of points
+ * ("n x1 y1 ... xn yn") included.
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -38,8 +39,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         struct lab_args c;
         if (lab_args_defaults(m, &c) < 0)
             abort();
-        /* a value with blanks (points) does not read back as one token */
-        if (strstr(tmpl, "{points}") || check_args_from_input(tmpl, out, &c) < 0)
+        /* a list of points ("{points}": n x1 y1 ...) reads back too */
+        if (check_args_from_input(tmpl, out, &c) < 0)
             continue;
         if (check_input_text(tmpl, &c, again, sizeof again) < 0 || strcmp(out, again) != 0)
             abort();

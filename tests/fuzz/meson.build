@@ -8,7 +8,7 @@ fuzz_targets = {
   'api' : files('fuzz_api.c'),
   'chr' : files('fuzz_chr.c'),
   'image' : files('fuzz_image.c'),
-  'check-stdin' : files('fuzz_check_stdin.c', '../../src/app/check_spec.c'),
+  'check-stdin' : files('fuzz_check_stdin.c', '../../src/app/check_spec.c', '../../src/app/check_ref.c'),
   'kiosk_conf' : files('fuzz_kiosk_conf.c') + kiosk_conf_src,
 }
 fuzz_target_deps = {

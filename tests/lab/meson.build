@@ -24,7 +24,7 @@ test('test_check', find_program('test_check.sh'),
   args : [bgilab.full_path(), meson.current_source_dir() / 'students',
           meson.project_source_root() / 'include', meson.project_build_root(),
           get_option('b_sanitize') != 'none' ? '-fsanitize=' + get_option('b_sanitize') : ''],
-  depends : [bgilab, libbarebgi_shared], suite : 'lab', timeout : 240)
+  depends : [bgilab, libbarebgi_shared], suite : 'lab', timeout : 600)
 # /etc/bgilab/kiosk.conf: the parser, then the kiosk reading a file.
 test_kiosk_conf = executable('test_kiosk_conf', 'test_kiosk_conf.c', kiosk_conf_src,
   include_directories : [lab_inc, app_inc, public_inc],

@@ -100,6 +100,58 @@ has "endless" "$T/out" "vertical       320 320 30 450         WRONG: it did not 
 ASAN_OPTIONS="${ASAN_OPTIONS:-}:handle_segv=0" check "crash" 1 run dda-line crash
 has "crash" "$T/out" "it crashed (segmentation fault"
 
+# ---- fills: a list of points on stdin ("n x1 y1 ... xn yn"), the interior graded ----
+check "fill --help" 0 "$B" check scanline-fill --help
+has "fill --help" "$T/out" "the program reads n x1 y1 ... xn yn (the manual's listing reads no polygon"
+has "fill --help" "$T/out" "graded: exactly the interior: every pixel centre inside the polygon filled"
+has "fill --help" "$T/out" "arrow          points=20,110 110,30 110,80 190,80 190,140 110,140 110,190"
+check "scan-line right" 0 run scanline-fill scanline_right
+has "scan-line right" "$T/out" "arrow          7 20 110 110 30 110 80 190 80 190 140 110 140 110 190  right: an outline drawn over the fill covers 80 interior pixels; 99 centres exactly on an edge (either way is right)"
+check "scan-line right, its own polygon" 0 run scanline-fill scanline_right --points "10,10 50,12 30,40"
+lines "scan-line right, its own polygon" "$T/out" "yours          3 10 10 50 12 30 40" 1
+check "scan-line truncated" 1 run scanline-fill scanline_trunc
+has "scan-line truncated" "$T/out" "triangle       3 30 30 187 61 61 193  WRONG: 81 pixels just beyond the left ends of the spans are filled: a span runs from ceil(x left) up to the last pixel centre before x right (is a crossing truncated with (int)?); the first at (30,33)"
+check "scan-line vertex twice" 1 run scanline-fill scanline_vertex
+has "scan-line vertex twice" "$T/out" "WRONG: every wrong pixel is on the row of a vertex: a vertex is counted twice?"
+has "scan-line vertex twice" "$T/out" "WRONG: 1 of 5 input sets"
+check "seed fill right" 0 run seed-fill seed_right
+has "seed fill right" "$T/out" "(input: n x1 y1 ... xn yn seedx seedy, the manual's listing reads no polygon: the boundary polygon"
+check "seed fill 8-connected" 1 run seed-fill seed_eight --out "$T/leak.png"
+has "seed fill 8-connected" "$T/out" "pentagon       5 2 2 17 2 17 7 10 13 2 10 6 6  WRONG: the fill leaks out of the polygon: 293308 pixels outside it are filled, the first at (15,0): an 8-connected fill passes between the diagonal steps of a boundary drawn with line(): fill only the 4 neighbours"
+has "seed fill 8-connected" "$T/out" "thin           4 2 20 60 20 60 23 2 23 30 21  right"
+[ -s "$T/leak.png" ] || { echo "FAIL: seed fill --out wrote nothing"; fail=1; }
+
+# ---- rotation (transform2d): the manual's own rotateline and its mistakes ----
+E=$(dirname "$0")/../../examples/manual
+check "rotation right (examples/manual/exp07)" 0 "$B" check transform2d "$E/exp07_2d_transformations.c" --cc "$CC"
+lines "rotation right" "$T/out" " right" 5
+check "rotation about the origin" 1 run transform2d rotate_origin
+has "rotation about the origin" "$T/out" "manual         3 1 300 200 450 260 30 300 200 0  WRONG: it rotates about the origin (0,0), the screen's top left corner, not about the pivot"
+check "rotation in degrees" 1 run transform2d rotate_degrees
+lines "rotation in degrees" "$T/out" "WRONG: the angle is passed to sin() and cos() in degrees, and they take radians" 5
+check "the manual's rotateline" 1 run transform2d rotate_manual
+has "the manual's rotateline" "$T/out" "manual         3 1 300 200 450 260 30 300 200 0  WRONG: the line is not where it belongs, from (300,200) to (460,177): 157 of its 161 pixels have nothing drawn within a pixel: rotate each end point from the original x and y (not from an x just changed), the angle in radians"
+has "the manual's rotateline" "$T/out" "WRONG: 5 of 5 input sets"
+
+# ---- circles whose pixels depend on the student's step: graded by properties ----
+check "polar --help" 0 "$B" check polar-circle --help
+has "polar --help" "$T/out" "graded: by properties (the pixels depend on the angle step): every pixel within 0.75 px"
+check "polar right (examples/manual/exp04)" 0 "$B" check polar-circle "$E/exp04_polar_circle.c" --cc "$CC"
+check "polar in degrees" 1 run polar-circle polar_degrees
+has "polar in degrees" "$T/out" "manual         320 240 100            WRONG: the circle has gaps: consecutive points are more than one pixel apart: the angle step is too large for this radius (at most 1/r radian), or the angle is in degrees where sin() and cos() take radians"
+check "polar truncated" 1 run polar-circle polar_trunc
+has "polar truncated" "$T/out" "manual         320 240 100            WRONG: pixels are up to 1.2 px inside the ideal circle (at most 0.75 is right): round x = r cos(theta) and y = r sin(theta) to the nearest pixel"
+has "polar truncated" "$T/out" "at-the-edge    600 40 60              WRONG: pixels are up to 1.3 px inside"
+check "the manual's polar listing" 1 run polar-circle polar_manual --timeout 1
+lines "the manual's polar listing" "$T/out" "WRONG: it did not finish within 1 s: an endless loop (one that never reaches its end value, or waits for input that is not there)? is the angle an int? then ang = ang + 0.1 stays 0 for ever" 5
+check "DDA circle right" 0 run dda-circle dda_circle_right
+check "DDA circle right as polar" 1 run polar-circle dda_circle_right
+check "DDA circle, old x" 1 run dda-circle dda_circle_naive
+has "DDA circle, old x" "$T/out" "manual         320 240 100            WRONG: pixels are up to 3.0 px outside the ideal circle (at most 1 is right): compute y from the new x (y = y + e*x'): with the old x the curve spirals outwards"
+check "midpoint as DDA circle" 0 run dda-circle midpoint_right
+check "four octants as DDA circle" 1 run dda-circle midpoint_half
+has "four octants as DDA circle" "$T/out" "manual         320 240 100            WRONG: 4 of the 8 octants are not drawn"
+
 # ---- a class ----
 mkdir "$T/class"
 cp "$S/dda_right.c" "$T/class/alice.c"

@@ -177,11 +177,125 @@ static void test_fill(void)
     lab_result_free(&r);
 }
 
+/* The scan-line module's fill of a polygon: centres on an edge either way,
+ * an outline of another colour over the fill not missing, truncated span
+ * starts and a leak said as such. */
+static void test_polygon_fill(void)
+{
+    static const char *const kv[] = { "points", "2,2 30,2 30,20 2,20", NULL };
+    static const char *const tri[] = { "points", "2,2 30,9 9,30", NULL };
+    struct lab_result r;
+    struct lab_image im;
+    struct lab_grade g;
+    compute("scanline-fill", kv, &r);
+    CHECK(lab_image_new(&im, 40, 40) == 0);
+    draw_ref(&im, &r, 0xffff55); /* 2 <= x < 30, 2 <= y < 20 */
+    CHECK(lab_grade_run(&im, &r, 1, &g) == 0);
+    CHECK(g.pass && g.ties == 0 && g.missing == 0);
+    lab_grade_free(&g);
+    /* the right and bottom edges' centres filled too (x <= xb): ties */
+    for (int y = 2; y <= 20; y++)
+        put(&im, 30, y, 0xffff55);
+    for (int x = 2; x <= 30; x++)
+        put(&im, x, 20, 0xffff55);
+    CHECK(lab_grade_run(&im, &r, 1, &g) == 0);
+    CHECK_MSG(g.pass && g.ties == 19 + 28 && g.extra == 0, "ties %d extra %d", g.ties, g.extra);
+    CHECK(has_reason(&g, "47 centres exactly on an edge (either way is right)"));
+    lab_grade_free(&g);
+    /* one column past the edge: no longer on it */
+    for (int y = 2; y <= 20; y++)
+        put(&im, 31, y, 0xffff55);
+    CHECK(lab_grade_run(&im, &r, 1, &g) == 0);
+    CHECK(!g.pass && g.extra == 19);
+    CHECK(has_reason(&g, "19 pixels just beyond the right ends of the spans are filled"));
+    lab_grade_free(&g);
+    lab_image_free(&im);
+    lab_result_free(&r);
+
+    /* A triangle: an outline in white over the fill covers interior pixels
+     * (not missing); the fill leaking over the screen is a leak. */
+    compute("scanline-fill", tri, &r);
+    CHECK(lab_image_new(&im, 40, 40) == 0);
+    draw_ref(&im, &r, 0xffff55);
+    put(&im, 10, 5, 0xffffff); /* centre 0.98 px inside the edge: not an outline pixel */
+    CHECK(lab_grade_run(&im, &r, 1, &g) == 0);
+    CHECK(!g.pass && g.missing == 1 && g.covered == 0);
+    lab_grade_free(&g);
+    put(&im, 10, 5, 0xffff55);
+    put(&im, 9, 4, 0xffffff); /* 0.24 px inside the edge (2,2)-(30,9): under the outline */
+    CHECK(lab_grade_run(&im, &r, 1, &g) == 0);
+    CHECK_MSG(g.pass && g.covered == 1, "pass %d covered %d missing %d", g.pass, g.covered, g.missing);
+    lab_grade_free(&g);
+    for (int y = 1; y < 40; y++) /* all but the top row, still black */
+        for (int x = 0; x < 40; x++)
+            put(&im, x, y, 0xffff55);
+    CHECK(lab_grade_run(&im, &r, 1, &g) == 0);
+    CHECK(!g.pass && g.leaked > 0 && has_reason(&g, "the fill leaks out of the polygon"));
+    lab_grade_free(&g);
+    lab_image_free(&im);
+    lab_result_free(&r);
+}
+
+/* Graded by properties: a circle drawn by another method (the midpoint's
+ * pixels against the DDA reference) passes within the tolerance; pushed
+ * out by one pixel, with a gap, or without its mirror half, it fails. */
+static void test_props(void)
+{
+    static const char *const kv[] = { "xc", "30", "yc", "30", "r", "20", NULL };
+    struct lab_result dda, mid;
+    struct lab_image im;
+    struct lab_grade g;
+    compute("dda-circle", kv, &dda);
+    compute("midpoint-circle", kv, &mid);
+    CHECK(lab_image_new(&im, 64, 64) == 0);
+    draw_ref(&im, &mid, 0x55ffff);
+    CHECK(lab_grade_props(&im, &dda, 0.75, NULL, &g) == 0);
+    CHECK_MSG(g.pass && g.missing == 0 && g.extra == 0 && g.asym == 0, "missing %d extra %d asym %d",
+              g.missing, g.extra, g.asym);
+    lab_grade_free(&g);
+    /* exact grading would not accept it: the pixels differ */
+    CHECK(lab_grade_run(&im, &dda, 0, &g) == 0);
+    CHECK(!g.pass);
+    lab_grade_free(&g);
+    /* a gap of three pixels at the top */
+    put(&im, 29, 10, 0);
+    put(&im, 30, 10, 0);
+    put(&im, 31, 10, 0);
+    CHECK(lab_grade_props(&im, &dda, 0.75, NULL, &g) == 0);
+    CHECK(!g.pass && g.connected8 && g.missing == 1); /* one piece still: the rest goes round */
+    CHECK(has_reason(&g, "the circle has gaps at x = 30: consecutive points are more than one pixel apart"));
+    lab_grade_free(&g);
+    /* one pixel further out everywhere */
+    static const char *const kv21[] = { "xc", "30", "yc", "30", "r", "21", NULL };
+    struct lab_result big;
+    compute("midpoint-circle", kv21, &big);
+    memset(im.rgb, 0, 64 * 64 * 3);
+    draw_ref(&im, &big, 0x55ffff);
+    CHECK(lab_grade_props(&im, &dda, 0.75, NULL, &g) == 0);
+    CHECK(!g.pass && g.off_out > 0 && g.off_in == 0);
+    CHECK(has_reason(&g, "px outside the ideal circle (at most 0.75 is right)"));
+    lab_grade_free(&g);
+    /* only the lower half: octants missing, no mirror images */
+    memset(im.rgb, 0, 64 * 64 * 3);
+    for (int i = 0; i < mid.pixels.n; i++)
+        if (mid.pixels.p[i].y >= 30)
+            put(&im, mid.pixels.p[i].x, mid.pixels.p[i].y, 0x55ffff);
+    CHECK(lab_grade_props(&im, &dda, 0.75, NULL, &g) == 0);
+    CHECK(!g.pass && g.asym > 0 && has_reason(&g, "of the 8 octants are not drawn"));
+    lab_grade_free(&g);
+    lab_result_free(&big);
+    lab_image_free(&im);
+    lab_result_free(&dda);
+    lab_result_free(&mid);
+}
+
 int main(void)
 {
     test_line();
     test_tie();
     test_circle();
     test_fill();
+    test_polygon_fill();
+    test_props();
     return check_done("test_grade");
 }

@@ -81,24 +81,29 @@ static int spec_grade(const struct check_spec *spec, const struct lab_image *sho
     return lab_grade_run(shot, r, spec->fill, g);
 }
 
+/* Is shot right for the inputs b (another order, a mistake's)? */
+static int right_for(const struct check_spec *spec, const struct lab_image *shot, const struct lab_args *b)
+{
+    struct lab_result rb;
+    struct lab_shape also;
+    int ok = 0;
+    if (spec_reference(spec, b, &rb, &also) == 0) {
+        struct lab_grade g;
+        ok = spec_grade(spec, shot, &rb, &also, &g) == 0 && g.pass;
+        lab_grade_free(&g);
+    }
+    lab_result_free(&rb);
+    return ok;
+}
+
 /* Is a failing picture right for one of the spec's classic mistakes? */
 static int known_mistake(const struct check_spec *spec, const struct lab_image *shot,
                          const struct lab_args *a, char *why, size_t len)
 {
     for (const struct check_mistake *k = spec->mistakes; k && k->reason; k++) {
         struct lab_args b = *a;
-        struct lab_result rb;
-        struct lab_shape also;
         k->apply(&b);
-        if (spec_reference(spec, &b, &rb, &also) < 0) {
-            lab_result_free(&rb);
-            continue;
-        }
-        struct lab_grade g;
-        int ok = spec_grade(spec, shot, &rb, &also, &g) == 0 && g.pass;
-        lab_grade_free(&g);
-        lab_result_free(&rb);
-        if (ok) {
+        if (right_for(spec, shot, &b)) {
             snprintf(why, len, "%s", k->reason);
             return 1;
         }
@@ -118,20 +123,10 @@ static int other_order(const struct check_spec *spec, const struct lab_image *sh
     char *save = NULL;
     for (char *alt = strtok_r(alts, "|", &save); alt; alt = strtok_r(NULL, "|", &save)) {
         struct lab_args b;
-        struct lab_result rb;
-        struct lab_shape also;
         if (lab_args_defaults(lab_find(spec->module), &b) < 0 ||
             check_args_from_input(alt, input, &b) < 0)
             continue;
-        if (spec_reference(spec, &b, &rb, &also) < 0) {
-            lab_result_free(&rb);
-            continue;
-        }
-        struct lab_grade g;
-        int ok = spec_grade(spec, shot, &rb, &also, &g) == 0 && g.pass;
-        lab_grade_free(&g);
-        lab_result_free(&rb);
-        if (ok) {
+        if (right_for(spec, shot, &b)) {
             char a1[128], a2[128], lit[128];
             check_order_text(alt, a1, sizeof a1);
             check_order_text(spec->input, a2, sizeof a2);

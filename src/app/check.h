@@ -91,7 +91,7 @@ int check_picture(const struct lab_grade *g, const struct lab_result *ref, const
 struct check_verdict {
     int cases, passed;
     int failed_case;          /* index of the first failing case, or -1 */
-    char first_reason[400];   /* of that case (or why it could not run) */
+    char first_reason[1300];  /* of that case (or why it could not run) */
     char shot[4096];          /* the picture of the case shown (failing or first) */
 };
 struct check_opts {

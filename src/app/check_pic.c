@@ -27,7 +27,16 @@ int check_picture(const struct lab_grade *g, const struct lab_result *ref, const
     if (graphresult() != grOk)
         return -1;
     int W = getmaxx() + 1, H = getmaxy() + 1;
-    int top = 16, bottom = H - 52;
+    /* The first reason whole, wrapped (lab_wrap_cut), under the grid: as
+     * many lines as it needs, then the counts and the legend. */
+    const char *why = g->nreasons > 0 ? g->reasons[0] : "";
+    int cols = W / 8 - 1, nlines = 0;
+    for (const char *w = why; *w; nlines++) {
+        int next;
+        lab_wrap_cut(w, cols, &next);
+        w += next;
+    }
+    int top = 16, bottom = H - 32 - 10 * nlines;
     int x0 = g->bbox[0] - 2, y0 = g->bbox[1] - 2, x1 = g->bbox[2] + 2, y1 = g->bbox[3] + 2;
     if (g->bbox[2] < g->bbox[0]) { /* nothing at all: the whole screen */
         x0 = 0;
@@ -89,40 +98,24 @@ int check_picture(const struct lab_grade *g, const struct lab_result *ref, const
     setcolor(g->pass ? LIGHTGREEN : LIGHTRED);
     outtextxy(4, 4, title);
     char counts[200];
-    snprintf(counts, sizeof counts, "%d pixels drawn, %d missing, %d extra, %d ties, %d other; x %d..%d y %d..%d",
+    snprintf(counts, sizeof counts, "%d drawn, %d missing, %d extra, %d ties, %d other; x %d..%d y %d..%d",
              g->drawn, g->missing, g->extra, g->ties, g->other, x0, x1, y0, y1);
-    /* The first reason, on two lines at most (the rest is in the text). */
-    if (g->nreasons > 0) {
-        const char *why = g->reasons[0];
-        int cols = W / 8 - 1;
-        for (int row = 0; row < 2 && *why; row++) {
-            int n = (int)strlen(why);
-            if (n > cols) {
-                n = cols;
-                while (n > 0 && why[n] != ' ')
-                    n--;
-                if (n == 0)
-                    n = cols;
-            }
-            char line[256];
-            snprintf(line, sizeof line, "%.*s", n < 255 ? n : 255, why);
-            setcolor(g->pass ? LIGHTGREEN : YELLOW);
-            outtextxy(4, bottom + 4 + 10 * row, line);
-            why += n;
-            while (*why == ' ')
-                why++;
-        }
+    int row = 0;
+    for (const char *w = why; *w; row++) {
+        int next, n = lab_wrap_cut(w, cols, &next);
+        lab_label(4, bottom + 4 + 10 * row, g->pass ? LIGHTGREEN : YELLOW, "%.*s", n, w);
+        w += next;
     }
     setcolor(LIGHTGRAY);
-    outtextxy(4, bottom + 26, counts);
+    outtextxy(4, bottom + 6 + 10 * nlines, counts);
     static const char *const legend[] = { "right", "tie", "missing", "extra", "other drawing", "ideal" };
     static const int colors[] = { WHITE, LIGHTGREEN, LIGHTRED, YELLOW, DARKGRAY, LIGHTCYAN };
     int lx = 4;
     for (int i = 0; i < 6; i++) {
         setfillstyle(SOLID_FILL, colors[i]);
-        bar(lx, bottom + 38, lx + 8, bottom + 46);
+        bar(lx, bottom + 18 + 10 * nlines, lx + 8, bottom + 26 + 10 * nlines);
         setcolor(LIGHTGRAY);
-        outtextxy(lx + 12, bottom + 38, legend[i]);
+        outtextxy(lx + 12, bottom + 18 + 10 * nlines, legend[i]);
         lx += 12 + textwidth(legend[i]) + 16;
     }
     int rc = bgi_snapshot(path);

@@ -1,5 +1,6 @@
 /* draw_util.c - small drawing helpers every scene uses. */
 #include <graphics.h>
+#include <stdlib.h>
 
 #include "lab.h"
 #include "views.h"
@@ -25,17 +26,34 @@ void lab_caption(const struct lab_module *m)
     line(0, 18 * s, getmaxx(), 18 * s);
 }
 
-void lab_label(int x, int y, int color, const char *fmt, ...)
+void lab_labelv(int x, int y, int color, const char *fmt, va_list ap)
 {
-    char buf[256];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
+    char small[256], *buf = small;
+    va_list again;
+    va_copy(again, ap);
+    int n = vsnprintf(small, sizeof small, fmt, ap);
+    if (n >= (int)sizeof small) { /* longer: the whole of it, never cut */
+        char *big = malloc((size_t)n + 1);
+        if (big) {
+            vsnprintf(big, (size_t)n + 1, fmt, again);
+            buf = big;
+        }
+    }
+    va_end(again);
     int old = getcolor();
     setcolor(color);
     outtextxy(x, y, buf);
     setcolor(old);
+    if (buf != small)
+        free(buf);
+}
+
+void lab_label(int x, int y, int color, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    lab_labelv(x, y, color, fmt, ap);
+    va_end(ap);
 }
 
 void lab_axes(int ox, int oy)

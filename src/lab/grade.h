@@ -58,7 +58,7 @@ struct lab_grade {
     int vertex_rows;  /* fill: wrong pixels on the rows of the polygon's vertices */
     int bbox[4];      /* x0, y0, x1, y1 of reference and graded pixels together */
     int nreasons;
-    char reasons[LAB_GRADE_REASONS][200]; /* what a student can act on, most telling first */
+    char reasons[LAB_GRADE_REASONS][320]; /* what a student can act on, most telling first */
     int w, h;
     unsigned char *map; /* w*h enum lab_mark, for the picture of the differences */
 };

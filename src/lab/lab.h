@@ -240,12 +240,24 @@ int lab_run(const struct lab_args *a, struct lab_result *r);
 /* ---- helpers for draw() ---- */
 /* lab_caption - the title bar every scene has (number and title, top left). */
 void lab_caption(const struct lab_module *m);
-/* lab_label - small text at (x, y) in colour, printf-style. */
+/* lab_label - text at (x, y) in colour, printf-style, in the current text
+ * style, however long (never cut to a buffer); lab_labelv takes a va_list. */
 void lab_label(int x, int y, int color, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 4, 5)))
 #endif
     ;
+void lab_labelv(int x, int y, int color, const char *fmt, va_list ap)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 0)))
+#endif
+    ;
+/* lab_wrap_cut - how much of s goes on a line of at most cols characters:
+ * up to a newline, or to the last space that parts two words (never one
+ * inside a formula such as "p >= 0": see wrap.c); a word longer than the
+ * line is broken. Returns the line's length without trailing blanks; *next
+ * is where the next line starts in s (blanks and the newline skipped). */
+int lab_wrap_cut(const char *s, int cols, int *next);
 /* Scenes in mathematical coordinates (y up) with the origin at screen
  * position (ox, oy): lab_axes draws the two axes, lab_sx/lab_sy map a point. */
 void lab_axes(int ox, int oy);

@@ -11,7 +11,7 @@ lab_sources = files(
   'transform3d.c', 'figures.c', 'decagon.c',
   'scanline_fill.c', 'seed_fill.c', 'fill_styles.c',
   'dda_circle.c', 'bresenham_ellipse.c', 'midpoint_ellipse.c',
-  'grade.c', 'grade_why.c', 'trace_format.c',
+  'grade.c', 'grade_why.c', 'trace_format.c', 'wrap.c',
 )
 subdir('extras')
 

@@ -144,30 +144,18 @@ static struct text_line *text_add(struct text_list *t, const char *s, size_t len
 }
 
 /* Adds text wrapped at word boundaries into lines of at most cols characters
- * (a word longer than that is broken, the only way it can fit). */
+ * (lab_wrap_cut: never inside a formula; a word longer than that is broken,
+ * the only way it can fit). */
 static void text_wrap(struct text_list *t, const char *s, int cols, int color, int src)
 {
-    if (cols < 1)
-        cols = 1;
     if (!*s) {
         text_add(t, "", 0, color, src);
         return;
     }
     while (*s) {
-        int n = (int)strlen(s);
-        if (n > cols) {
-            int cut = cols;
-            while (cut > 0 && s[cut] != ' ')
-                cut--;
-            n = cut > 0 ? cut : cols;
-        }
-        int end = n;
-        while (end > 0 && s[end - 1] == ' ')
-            end--;
-        text_add(t, s, (size_t)end, color, src);
-        s += n;
-        while (*s == ' ')
-            s++;
+        int next, n = lab_wrap_cut(s, cols, &next);
+        text_add(t, s, (size_t)n, color, src);
+        s += next;
     }
 }
 

@@ -20,7 +20,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     int xc = lab_int(a, "xc"), yc = lab_int(a, "yc"), rad = lab_int(a, "r");
     r->ideal = (struct lab_shape){ .kind = LAB_SHAPE_ELLIPSE, .cx = xc, .cy = yc, .rx = rad, .ry = rad };
     lab_trace_note(&r->trace, "d0 = 3 - 2r = %d", 3 - 2 * rad);
-    lab_trace_header(&r->trace, "k|x|y|d|choice|next pixel");
+    lab_trace_header(&r->trace, "k|x|y|d|choice|(xk+1,yk+1)");
     int x = 0, y = rad, d = 3 - 2 * rad;
     char nb[48];
     for (int k = 0; x <= y; k++) {

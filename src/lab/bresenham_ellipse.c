@@ -38,7 +38,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     /* d = f(1, ry) + f(1, ry-1) = 2 b2 + a2 (ry^2 + (ry-1)^2) - 2 a2 b2 */
     long long d = 2 * b2 + a2 * (y * y + (y - 1) * (y - 1)) - 2 * a2 * b2;
     lab_trace_note(&r->trace, "Region 1: d0 = f(1,ry) + f(1,ry-1) = %lld", d);
-    lab_trace_header(&r->trace, "k|x|y|d|choice|next pixel");
+    lab_trace_header(&r->trace, "k|x|y|d|choice|(xk+1,yk+1)");
     while (b2 * x < a2 * y) {
         lab_plot4(&r->pixels, xc, yc, (int)x, (int)y, k, 10 /* LIGHTGREEN */);
         lab_trace_row(&r->trace, "%d|%lld|%lld|%lld|%s|(%lld,%lld)", k, x, y, d, d < 0 ? "keep y" : "y-1", x + 1,
@@ -55,7 +55,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     /* e = f(x, y-1) + f(x+1, y-1) */
     long long e = b2 * (x * x + (x + 1) * (x + 1)) + 2 * a2 * (y - 1) * (y - 1) - 2 * a2 * b2;
     lab_trace_note(&r->trace, "Region 2 from (%lld,%lld): e0 = f(x,y-1) + f(x+1,y-1) = %lld", x, y, e);
-    lab_trace_header(&r->trace, "k|x|y|e|choice|next pixel");
+    lab_trace_header(&r->trace, "k|x|y|e|choice|(xk+1,yk+1)");
     for (;;) {
         lab_plot4(&r->pixels, xc, yc, (int)x, (int)y, k, 10);
         if (y <= 0) {

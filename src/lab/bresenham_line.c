@@ -32,7 +32,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     lab_trace_note(&r->trace, "p0 = 2*%s - %s = %ld; p < 0: add %ld; p >= 0: add %ld and step %s",
                    steep ? "dx" : "dy", steep ? "dy" : "dx", 2 * minor - major, 2 * minor,
                    2 * minor - 2 * major, steep ? "x" : "y");
-    lab_trace_header(&r->trace, "k|x|y|p|choice|next pixel");
+    lab_trace_header(&r->trace, "k|x|y|p|choice|(xk+1,yk+1)");
 
     long p = 2 * minor - major;
     int x = x1, y = y1;

@@ -108,11 +108,19 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         L(LIGHTMAGENTA, 220, 200, 320, 60);
         L(WHITE, 320, 60, 320, 380);
         L(WHITE, 220, 200, 420, 200);
-        A(LIGHTGREEN, 340, 400, 90, 270, 20);
-        A(LIGHTGREEN, 300, 440, 270, 90, 20);
-        L(LIGHTGREEN, 310, 395, 330, 405);
-        L(LIGHTGREEN, 290, 435, 310, 445);
+        /* The tail (the string), and two bows tied on it: at 0.4 and 0.8
+         * of its length, (400,416) and (480,452), each two triangles. */
         L(LIGHTGRAY, 320, 380, 520, 470);
+        L(LIGHTGREEN, 400, 416, 390, 406);
+        L(LIGHTGREEN, 390, 406, 390, 426);
+        L(LIGHTGREEN, 390, 426, 410, 406);
+        L(LIGHTGREEN, 410, 406, 410, 426);
+        L(LIGHTGREEN, 410, 426, 400, 416);
+        L(LIGHTGREEN, 480, 452, 470, 442);
+        L(LIGHTGREEN, 470, 442, 470, 462);
+        L(LIGHTGREEN, 470, 462, 490, 442);
+        L(LIGHTGREEN, 490, 442, 490, 462);
+        L(LIGHTGREEN, 490, 462, 480, 452);
     } else if (!strcmp(fig, "fish")) {
         E(LIGHTCYAN, 300, 240, 0, 360, 130, 65);
         L(LIGHTCYAN, 430, 240, 510, 170);

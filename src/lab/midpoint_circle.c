@@ -21,7 +21,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     int xc = lab_int(a, "xc"), yc = lab_int(a, "yc"), rad = lab_int(a, "r");
     r->ideal = (struct lab_shape){ .kind = LAB_SHAPE_ELLIPSE, .cx = xc, .cy = yc, .rx = rad, .ry = rad };
     lab_trace_note(&r->trace, "p0 = 1 - r = %d (5/4 - r rounded: same signs)", 1 - rad);
-    lab_trace_header(&r->trace, "k|x|y|p|choice|next pixel");
+    lab_trace_header(&r->trace, "k|x|y|p|choice|(xk+1,yk+1)");
     int x = 0, y = rad, p = 1 - rad;
     char nb[48];
     for (int k = 0;; k++) {

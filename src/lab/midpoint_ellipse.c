@@ -37,7 +37,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
         return 0;
     long long P = 4 * ry2 - 4 * rx2 * ry + rx2; /* 4 * p1_0 */
     lab_trace_note(&r->trace, "Region 1: p1_0 = ry^2 - rx^2 ry + rx^2/4 = %g", P / 4.0);
-    lab_trace_header(&r->trace, "k|x|y|p1|2ry^2x|2rx^2y|next pixel");
+    lab_trace_header(&r->trace, "k|x|y|p1|2ry^2x|2rx^2y|(xk+1,yk+1)");
     while (2 * ry2 * x < 2 * rx2 * y) {
         lab_trace_row(&r->trace, "%d|%lld|%lld|%g|%lld|%lld|(%lld,%lld)", k, x, y, P / 4.0, 2 * ry2 * x,
                       2 * rx2 * y, x + 1, P < 0 ? y : y - 1);
@@ -55,7 +55,7 @@ static int compute(const struct lab_args *a, struct lab_result *r)
     P = ry2 * (2 * x + 1) * (2 * x + 1) + 4 * rx2 * (y - 1) * (y - 1) - 4 * rx2 * ry2;
     lab_trace_note(&r->trace, "Region 2 from (%lld,%lld): p2_0 = ry^2(x+1/2)^2 + rx^2(y-1)^2 - rx^2ry^2 = %g",
                    x, y, P / 4.0);
-    lab_trace_header(&r->trace, "k|x|y|p2|2ry^2x|2rx^2y|next pixel");
+    lab_trace_header(&r->trace, "k|x|y|p2|2ry^2x|2rx^2y|(xk+1,yk+1)");
     for (;;) {
         lab_plot4(&r->pixels, xc, yc, (int)x, (int)y, k, 14);
         if (y == 0) {

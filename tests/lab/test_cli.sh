@@ -117,7 +117,7 @@ elif [ -f "$GOLDEN" ]; then
 fi
 # --trace --format: CSV and Markdown tables, whole cells.
 check "trace csv" 0 "$B" run bresenham-line --trace --format csv
-has "trace csv" "$T/out" "k,x,y,p,choice,next pixel"
+has "trace csv" "$T/out" "k,x,y,p,choice,\"(xk+1,yk+1)\""
 has "trace csv" "$T/out" '2,2,2,-2,y only,"(2,3)"'
 has "trace csv" "$T/out" "4,3,4,-,end,-"
 has "trace csv" "$T/out" '"dx = 3, dy = 4: y axis is the major one, steps of +1 and +1"'

@@ -231,6 +231,161 @@ static void open_canvas(int wi, char *size, size_t len)
     CHECK(getmaxx() + 1 == sizes[wi][0] && getmaxy() + 1 == sizes[wi][1]);
 }
 
+/* ---- What the screen shows, through graphics.h alone ----
+ * The named defects are asserted on the rendered view (lab_grid_draw onto
+ * the memory backend, read back with getpixel), by finding text in the
+ * pixels: the words are drawn the way the views draw them (the 8x8 font at
+ * the canvas's text scale) and looked for in the screen, with a blank
+ * character cell before and after them so that "-0" does not match inside
+ * "-0.4444". None of this depends on how the views lay themselves out. */
+struct screen {
+    int w, h;
+    unsigned char *c;
+};
+
+static void grab(struct screen *sc)
+{
+    sc->w = getmaxx() + 1;
+    sc->h = getmaxy() + 1;
+    sc->c = malloc((size_t)sc->w * sc->h);
+    CHECK(sc->c != NULL);
+    for (int y = 0; y < sc->h; y++)
+        for (int x = 0; x < sc->w; x++)
+            sc->c[y * sc->w + x] = (unsigned char)getpixel(x, y);
+}
+
+/* Where text is shown whole in colour (-1: any colour but black) at text
+ * scale: its top y, or -1. The screen must be grabbed (the template is
+ * drawn over it). *atx gets its x when not NULL. */
+static int shown_at(const struct screen *sc, const char *text, int color, int scale, int *atx)
+{
+    settextstyle(DEFAULT_FONT, HORIZ_DIR, scale);
+    settextjustify(LEFT_TEXT, TOP_TEXT);
+    int tw = textwidth((char *)text), th = 8 * scale, cw = 8 * scale;
+    cleardevice();
+    setcolor(WHITE);
+    outtextxy(0, 0, (char *)text);
+    unsigned char *lit = calloc((size_t)tw * th, 1);
+    CHECK(lit != NULL);
+    int first = -1;
+    for (int y = 0; y < th; y++)
+        for (int x = 0; x < tw; x++)
+            if (getpixel(x, y) == WHITE) {
+                lit[y * tw + x] = 1;
+                if (first < 0)
+                    first = y * tw + x;
+            }
+    int found = -1;
+    for (int py = 0; py + th <= sc->h && found < 0 && first >= 0; py++)
+        for (int px = 0; px + tw <= sc->w && found < 0; px++) {
+            int c0 = sc->c[(py + first / tw) * sc->w + px + first % tw];
+            if (c0 == BLACK || (color >= 0 && c0 != color))
+                continue;
+            int ok = 1;
+            for (int y = 0; y < th && ok; y++)
+                for (int x = -cw; x < tw + cw && ok; x++) {
+                    int sx = px + x;
+                    if (sx < 0 || sx >= sc->w)
+                        continue;
+                    int on = sc->c[(py + y) * sc->w + sx] == c0;
+                    int want = x >= 0 && x < tw && lit[y * tw + x];
+                    ok = on == want;
+                }
+            if (ok) {
+                found = py;
+                if (atx)
+                    *atx = px;
+            }
+        }
+    free(lit);
+    return found;
+}
+
+static int shown(const struct screen *sc, const char *text, int color, int scale)
+{
+    return shown_at(sc, text, color, scale, NULL);
+}
+
+/* The grid view of module name (parameters "k=v" ...) at step k on a
+ * canvas of sizes[wi], grabbed. */
+static void render_step(struct screen *sc, int wi, const char *name, int step, const char *p1,
+                        const char *p2)
+{
+    char size[32];
+    open_canvas(wi, size, sizeof size);
+    struct lab_result r;
+    CHECK(run_module(&r, name, p1, p2, NULL) == 0);
+    if (step < 0)
+        step = lab_grid_steps(&r) - 1;
+    cleardevice();
+    lab_grid_draw(lab_find(name), &r, step, NULL, NULL);
+    grab(sc);
+    lab_result_free(&r);
+}
+
+static void done_screen(struct screen *sc)
+{
+    free(sc->c);
+    closegraph();
+    unsetenv("BGI_SIZE");
+}
+
+static void named_defects_shown(void)
+{
+    struct screen sc;
+    for (int wi = 0; wi < 3; wi++) {
+        int u = sizes[wi][2];
+        /* Scan-line fill at step 3 (y = 5): 1/m whole, never cut to "-0"; the
+         * highlighted row is y = 5's, not the edge table's DE. */
+        render_step(&sc, wi, "scanline-fill", 3, NULL, NULL);
+        CHECK_MSG(shown(&sc, "-0.4444", -1, u) >= 0 && shown(&sc, "-1.2500", -1, u) >= 0 &&
+                  shown(&sc, "0.5000", -1, u) >= 0, "scan-line 1/m cut at %dx%d", sizes[wi][0], sizes[wi][1]);
+        CHECK(shown(&sc, "-0", -1, u) < 0 && shown(&sc, "-1", -1, u) < 0);
+        int cx = 0, cy = shown_at(&sc, "5", YELLOW, u, &cx);
+        CHECK_MSG(cy >= 0 && shown(&sc, "DE", YELLOW, u) < 0, "scan-line: the current row is not y = 5's");
+        done_screen(&sc);
+        /* ... and at the last step the table ends at the last scan line, y = 13. */
+        render_step(&sc, wi, "scanline-fill", -1, NULL, NULL);
+        CHECK(shown(&sc, "13", YELLOW, u) >= 0);
+        done_screen(&sc);
+
+        /* Ellipses: region 2's note comes when region 2 does, above its rows. */
+        static const char *const ell[2] = { "midpoint-ellipse", "bresenham-ellipse" };
+        for (int e = 0; e < 2; e++) {
+            render_step(&sc, wi, ell[e], 3, NULL, NULL);
+            CHECK_MSG(shown(&sc, "Region", -1, u) >= 0 && shown(&sc, "2 from", -1, u) < 0,
+                      "%s: region 2's note early", ell[e]);
+            done_screen(&sc);
+            render_step(&sc, wi, ell[e], 8, NULL, NULL);
+            int r2 = shown(&sc, "Region 2 from (7,3):", -1, u), yx = 0, cur = shown_at(&sc, "8", YELLOW, u, &yx);
+            CHECK_MSG(r2 >= 0 && cur > r2, "%s: region 2's note at y %d, the current row at %d", ell[e], r2, cur);
+            done_screen(&sc);
+        }
+
+        /* DDA circle, last step (101 of 101): its row shown whole above the
+         * footer bar (12 pixels at scale 1), the plot columns named. */
+        render_step(&sc, wi, "dda-circle", -1, NULL, NULL);
+        int y101 = shown(&sc, "101", YELLOW, u);
+        CHECK_MSG(y101 >= 0 && y101 + 10 * u <= sc.h - 12 * u, "DDA circle's last row at y %d of %d", y101,
+                  sc.h);
+        CHECK(shown(&sc, "plot", -1, u) >= 0);
+        done_screen(&sc);
+
+        /* Bresenham's increment rules whole, "p >= 0:" never parted; the
+         * pixel chosen next is in the current row. */
+        render_step(&sc, wi, "bresenham-line", 0, NULL, NULL);
+        CHECK_MSG(shown(&sc, "p < 0: add 6;", -1, u) >= 0 && shown(&sc, "p >= 0:", -1, u) >= 0,
+                  "Bresenham's rules cut or parted at %dx%d", sizes[wi][0], sizes[wi][1]);
+        CHECK(shown(&sc, "(1,1)", YELLOW, u) >= 0);
+        done_screen(&sc);
+
+        /* Midpoint circle's note: "(5/4 - r" whole, not "(5/4 - r ro". */
+        render_step(&sc, wi, "midpoint-circle", 0, NULL, NULL);
+        CHECK(shown(&sc, "(5/4 - r", -1, u) >= 0);
+        done_screen(&sc);
+    }
+}
+
 /* Rendered on the memory backend: labels under the margin columns, the
  * current row drawn in yellow above the footer. */
 static void rendered(void)
@@ -445,6 +600,7 @@ int main(void)
     setenv("BGI_BACKEND", "memory", 1);
     nothing_cut();
     named_defects();
+    named_defects_shown();
     rendered();
     every_experiment_steps();
     fish_fin();

@@ -4,7 +4,8 @@
  * ("<", ">=", "=", "+", "-", ...) is part of the formula around it, so
  * "p >= 0" or "p0 = 1 - r" stays on one line, while "add -4" (a number) may
  * be parted like any two words. A line ends at a clause's end (after ':',
- * ';' or ',') rather than inside the clause when it can.
+ * ';' or ',') rather than inside the next clause when that clause then fits
+ * the next line whole.
  */
 #include <string.h>
 
@@ -33,6 +34,18 @@ static int breakable(const char *s, size_t i)
     return !operator_word(s + b, i - b) && !operator_word(s + i + 1, e - i - 1);
 }
 
+/* The length of the clause s starts (after blanks): up to the next ':',
+ * ';' or ',' before a blank, a newline or the end. */
+static size_t clause_len(const char *s)
+{
+    while (*s == ' ')
+        s++;
+    size_t n = 0;
+    while (s[n] && s[n] != '\n' && !(strchr(":;,", s[n]) && (s[n + 1] == ' ' || !s[n + 1])))
+        n++;
+    return s[n] && s[n] != '\n' ? n + 1 : n;
+}
+
 int lab_wrap_cut(const char *s, int cols, int *next)
 {
     size_t lim = cols > 0 ? (size_t)cols : 1;
@@ -50,9 +63,12 @@ int lab_wrap_cut(const char *s, int cols, int *next)
                 if (strchr(":;,", s[i - 1]))
                     clause = i;
             }
-        /* a clause's end first ("Region 1:" | "p1_0 = ..."), then any word
-         * boundary outside a formula; with none, a space after all; a word
-         * longer than the line is broken, the only way it fits */
+        /* a clause's end when the clause after it then fits a line whole
+         * ("Region 1:" | "p1_0 = ry^2 - rx^2 ry + rx^2/4"), else the last
+         * word boundary outside a formula; with none, a space after all; a
+         * word longer than the line is broken, the only way it fits */
+        if (clause && clause != cut && clause_len(s + clause) > lim)
+            clause = 0;
         n = clause ? clause : cut ? cut : any ? any : lim;
     }
     size_t end = n;

@@ -1,6 +1,7 @@
 # The lab's tests (suite 'lab'): algorithms against their mathematics and the
 # manual's worked questions, the bgilab command line, golden scene checksums.
-foreach t : ['test_registry', 'test_raster', 'test_geometry', 'test_grade', 'test_views']
+foreach t : ['test_registry', 'test_raster', 'test_geometry', 'test_grade', 'test_views',
+             'test_views_shown']
   exe = executable(t, t + '.c',
     include_directories : [lab_inc, public_inc],
     link_with : [liblab, libbarebgi_static],

@@ -38,9 +38,9 @@ has "bad window" "$T/err" "xmin < xmax"
 check "DDA trace" 0 "$B" run 2 --trace
 has "DDA trace" "$T/out" "6 | 6.000 | 6.000 |      6 |      6"
 check "Bresenham trace" 0 "$B" run bresenham-line --trace
-has "Bresenham trace" "$T/out" "3 | 2 | 3 |  4 | both   |      (3,4)"
+has "Bresenham trace" "$T/out" "3 | 2 | 3 |  4 | both   |       (3,4)"
 check "midpoint trace" 0 "$B" run midpoint-circle --trace --r 10
-has "midpoint trace" "$T/out" "3 | 3 | 10 |  6 | y-1    |      (4,9)"
+has "midpoint trace" "$T/out" "3 | 3 | 10 |  6 | y-1    |       (4,9)"
 check "LB trace" 0 "$B" run liang-barsky --trace
 has "LB trace" "$T/out" "entering: u1 = u"
 check "DDA steep" 0 "$B" run dda-line --x1 0 --y1 0 --x2 -3 --y2 -8 --trace
@@ -126,7 +126,7 @@ has "trace markdown" "$T/out" "| ---: | ---: | ---: | ---: | ---: | ---: |"
 has "trace markdown" "$T/out" "| 3 | 2 | 3 | 4 | both | (3,4) |"
 has "trace markdown" "$T/out" "p0 = 2\*dx - dy = 2"
 check "trace text" 0 "$B" run bresenham-line --trace --format text
-has "trace text" "$T/out" "3 | 2 | 3 |  4 | both   |      (3,4)"
+has "trace text" "$T/out" "3 | 2 | 3 |  4 | both   |       (3,4)"
 check "bad format" 2 "$B" run bresenham-line --trace --format xml
 has "bad format" "$T/err" "--format: 'xml' is not one of text, csv, markdown"
 check "format without trace" 2 "$B" run bresenham-line --format csv

@@ -5,12 +5,15 @@
  * and the grid do not overlap, the current row is above the footer, the
  * right row is highlighted, the two regions of an ellipse carry their own
  * notes, large shapes fit, axis labels never run together; and the same
- * views rendered on the memory backend.
+ * views rendered on the memory backend. These look at the layout's own
+ * record (struct lab_view); test_views_shown.c asserts the named defects
+ * on the rendered screen through interfaces older than the layout.
  */
 #include <barebgi.h>
 #include <graphics.h>
 #include <math.h>
 
+#include "canvas.h"
 #include "check.h"
 #include "views.h"
 
@@ -223,167 +226,7 @@ static void named_defects(void)
 /* Opens the memory backend at sizes[wi] ("WxH" into size). */
 static void open_canvas(int wi, char *size, size_t len)
 {
-    snprintf(size, len, "%dx%d", sizes[wi][0], sizes[wi][1]);
-    setenv("BGI_SIZE", size, 1);
-    int gd = DETECT, gm = 0;
-    initgraph(&gd, &gm, "");
-    CHECK(graphresult() == grOk);
-    CHECK(getmaxx() + 1 == sizes[wi][0] && getmaxy() + 1 == sizes[wi][1]);
-}
-
-/* ---- What the screen shows, through graphics.h alone ----
- * The named defects are asserted on the rendered view (lab_grid_draw onto
- * the memory backend, read back with getpixel), by finding text in the
- * pixels: the words are drawn the way the views draw them (the 8x8 font at
- * the canvas's text scale) and looked for in the screen, with a blank
- * character cell before and after them so that "-0" does not match inside
- * "-0.4444". None of this depends on how the views lay themselves out. */
-struct screen {
-    int w, h;
-    unsigned char *c;
-};
-
-static void grab(struct screen *sc)
-{
-    sc->w = getmaxx() + 1;
-    sc->h = getmaxy() + 1;
-    sc->c = malloc((size_t)sc->w * sc->h);
-    CHECK(sc->c != NULL);
-    for (int y = 0; y < sc->h; y++)
-        for (int x = 0; x < sc->w; x++)
-            sc->c[y * sc->w + x] = (unsigned char)getpixel(x, y);
-}
-
-/* Where text is shown whole in colour (-1: any colour but black) at text
- * scale: its top y, or -1. The screen must be grabbed (the template is
- * drawn over it). *atx gets its x when not NULL. */
-static int shown_at(const struct screen *sc, const char *text, int color, int scale, int *atx)
-{
-    settextstyle(DEFAULT_FONT, HORIZ_DIR, scale);
-    settextjustify(LEFT_TEXT, TOP_TEXT);
-    int tw = textwidth((char *)text), th = 8 * scale, cw = 8 * scale;
-    cleardevice();
-    setcolor(WHITE);
-    outtextxy(0, 0, (char *)text);
-    unsigned char *lit = calloc((size_t)tw * th, 1);
-    CHECK(lit != NULL);
-    int first = -1;
-    for (int y = 0; y < th; y++)
-        for (int x = 0; x < tw; x++)
-            if (getpixel(x, y) == WHITE) {
-                lit[y * tw + x] = 1;
-                if (first < 0)
-                    first = y * tw + x;
-            }
-    int found = -1;
-    for (int py = 0; py + th <= sc->h && found < 0 && first >= 0; py++)
-        for (int px = 0; px + tw <= sc->w && found < 0; px++) {
-            int c0 = sc->c[(py + first / tw) * sc->w + px + first % tw];
-            if (c0 == BLACK || (color >= 0 && c0 != color))
-                continue;
-            int ok = 1;
-            for (int y = 0; y < th && ok; y++)
-                for (int x = -cw; x < tw + cw && ok; x++) {
-                    int sx = px + x;
-                    if (sx < 0 || sx >= sc->w)
-                        continue;
-                    int on = sc->c[(py + y) * sc->w + sx] == c0;
-                    int want = x >= 0 && x < tw && lit[y * tw + x];
-                    ok = on == want;
-                }
-            if (ok) {
-                found = py;
-                if (atx)
-                    *atx = px;
-            }
-        }
-    free(lit);
-    return found;
-}
-
-static int shown(const struct screen *sc, const char *text, int color, int scale)
-{
-    return shown_at(sc, text, color, scale, NULL);
-}
-
-/* The grid view of module name (parameters "k=v" ...) at step k on a
- * canvas of sizes[wi], grabbed. */
-static void render_step(struct screen *sc, int wi, const char *name, int step, const char *p1,
-                        const char *p2)
-{
-    char size[32];
-    open_canvas(wi, size, sizeof size);
-    struct lab_result r;
-    CHECK(run_module(&r, name, p1, p2, NULL) == 0);
-    if (step < 0)
-        step = lab_grid_steps(&r) - 1;
-    cleardevice();
-    lab_grid_draw(lab_find(name), &r, step, NULL, NULL);
-    grab(sc);
-    lab_result_free(&r);
-}
-
-static void done_screen(struct screen *sc)
-{
-    free(sc->c);
-    closegraph();
-    unsetenv("BGI_SIZE");
-}
-
-static void named_defects_shown(void)
-{
-    struct screen sc;
-    for (int wi = 0; wi < 3; wi++) {
-        int u = sizes[wi][2];
-        /* Scan-line fill at step 3 (y = 5): 1/m whole, never cut to "-0"; the
-         * highlighted row is y = 5's, not the edge table's DE. */
-        render_step(&sc, wi, "scanline-fill", 3, NULL, NULL);
-        CHECK_MSG(shown(&sc, "-0.4444", -1, u) >= 0 && shown(&sc, "-1.2500", -1, u) >= 0 &&
-                  shown(&sc, "0.5000", -1, u) >= 0, "scan-line 1/m cut at %dx%d", sizes[wi][0], sizes[wi][1]);
-        CHECK(shown(&sc, "-0", -1, u) < 0 && shown(&sc, "-1", -1, u) < 0);
-        int cx = 0, cy = shown_at(&sc, "5", YELLOW, u, &cx);
-        CHECK_MSG(cy >= 0 && shown(&sc, "DE", YELLOW, u) < 0, "scan-line: the current row is not y = 5's");
-        done_screen(&sc);
-        /* ... and at the last step the table ends at the last scan line, y = 13. */
-        render_step(&sc, wi, "scanline-fill", -1, NULL, NULL);
-        CHECK(shown(&sc, "13", YELLOW, u) >= 0);
-        done_screen(&sc);
-
-        /* Ellipses: region 2's note comes when region 2 does, above its rows. */
-        static const char *const ell[2] = { "midpoint-ellipse", "bresenham-ellipse" };
-        for (int e = 0; e < 2; e++) {
-            render_step(&sc, wi, ell[e], 3, NULL, NULL);
-            CHECK_MSG(shown(&sc, "Region", -1, u) >= 0 && shown(&sc, "2 from", -1, u) < 0,
-                      "%s: region 2's note early", ell[e]);
-            done_screen(&sc);
-            render_step(&sc, wi, ell[e], 8, NULL, NULL);
-            int r2 = shown(&sc, "Region 2 from (7,3):", -1, u), yx = 0, cur = shown_at(&sc, "8", YELLOW, u, &yx);
-            CHECK_MSG(r2 >= 0 && cur > r2, "%s: region 2's note at y %d, the current row at %d", ell[e], r2, cur);
-            done_screen(&sc);
-        }
-
-        /* DDA circle, last step (101 of 101): its row shown whole above the
-         * footer bar (12 pixels at scale 1), the plot columns named. */
-        render_step(&sc, wi, "dda-circle", -1, NULL, NULL);
-        int y101 = shown(&sc, "101", YELLOW, u);
-        CHECK_MSG(y101 >= 0 && y101 + 10 * u <= sc.h - 12 * u, "DDA circle's last row at y %d of %d", y101,
-                  sc.h);
-        CHECK(shown(&sc, "plot", -1, u) >= 0);
-        done_screen(&sc);
-
-        /* Bresenham's increment rules whole, "p >= 0:" never parted; the
-         * pixel chosen next is in the current row. */
-        render_step(&sc, wi, "bresenham-line", 0, NULL, NULL);
-        CHECK_MSG(shown(&sc, "p < 0: add 6;", -1, u) >= 0 && shown(&sc, "p >= 0:", -1, u) >= 0,
-                  "Bresenham's rules cut or parted at %dx%d", sizes[wi][0], sizes[wi][1]);
-        CHECK(shown(&sc, "(1,1)", YELLOW, u) >= 0);
-        done_screen(&sc);
-
-        /* Midpoint circle's note: "(5/4 - r" whole, not "(5/4 - r ro". */
-        render_step(&sc, wi, "midpoint-circle", 0, NULL, NULL);
-        CHECK(shown(&sc, "(5/4 - r", -1, u) >= 0);
-        done_screen(&sc);
-    }
+    open_canvas_at(sizes[wi][0], sizes[wi][1], size, len);
 }
 
 /* Rendered on the memory backend: labels under the margin columns, the
@@ -488,71 +331,6 @@ static void every_experiment_steps(void)
     lab_result_free(&r);
 }
 
-/* At 1280x800 every scene uses the canvas, not only its 640x480 corner. */
-static void scenes_use_the_canvas(void)
-{
-    char size[32];
-    open_canvas(1, size, sizeof size);
-    for (int i = 0; i < lab_module_count(); i++) {
-        const struct lab_module *m = lab_module_at(i);
-        struct lab_result r;
-        struct lab_args a;
-        CHECK(lab_args_defaults(m, &a) == 0 && lab_run(&a, &r) == 0);
-        graphdefaults();
-        cleardevice();
-        m->draw(&a, &r);
-        /* Right of x = 700 (the animation's first frame: its road, below y = 500). */
-        int anim = !strcmp(m->name, "animation"), lit = 0;
-        for (int y = anim ? 500 : 40; y < (anim ? 780 : 560); y++)
-            for (int x = 700; x < 1280; x++)
-                lit += getpixel(x, y) != BLACK;
-        CHECK_MSG(lit > 100, "%s at %s: only %d pixels right of x = 700", m->name, size, lit);
-        lab_result_free(&r);
-    }
-    closegraph();
-    unsetenv("BGI_SIZE");
-}
-
-/* transform2d --op scale --sx 3 --sy 3: the scaled object stays on the
- * canvas, clear of the band and the caption, and the view says it zoomed out. */
-static void scaled_object_fits(void)
-{
-    char size[32], err[128];
-    open_canvas(0, size, sizeof size);
-    const struct lab_module *m = lab_find("transform2d");
-    struct lab_args a;
-    struct lab_result r;
-    CHECK(lab_args_defaults(m, &a) == 0 && lab_args_set(&a, "op", "scale", err, sizeof err) == 0 &&
-          lab_args_set(&a, "sx", "3", err, sizeof err) == 0 && lab_args_set(&a, "sy", "3", err, sizeof err) == 0);
-    CHECK(lab_run(&a, &r) == 0);
-    cleardevice();
-    m->draw(&a, &r);
-    struct lab_frame f;
-    lab_frame_current(&f);
-    int band = f.bottom;
-    for (int y = f.bottom - 1; y > f.top; y--) /* the band starts at the first all-black row above it */
-        for (int x = 0; x < f.w; x++)
-            if (getpixel(x, y) == YELLOW)
-                band = y;
-    int x0 = f.w, x1 = -1, y0 = f.h, y1 = -1, grey_top = 0;
-    for (int y = 0; y < f.h; y++)
-        for (int x = 0; x < f.w; x++) {
-            if (y < f.top + 2 * f.lh && getpixel(x, y) == LIGHTGRAY)
-                grey_top++;
-            if (getpixel(x, y) == YELLOW && y < band - 2 * f.lh) {
-                if (x < x0) x0 = x;
-                if (x > x1) x1 = x;
-                if (y < y0) y0 = y;
-                if (y > y1) y1 = y;
-            }
-        }
-    CHECK_MSG(x0 > 0 && x1 < f.w - 1 && y0 > f.top, "scaled object at %d,%d..%d,%d", x0, y0, x1, y1);
-    CHECK_MSG(grey_top > 20, "no 'zoomed out' under the caption");
-    lab_result_free(&r);
-    closegraph();
-    unsetenv("BGI_SIZE");
-}
-
 /* Seed fill: no grey cells beside the picture, the island not in the step marker's red. */
 static void seed_fill_colours(void)
 {
@@ -569,43 +347,13 @@ static void seed_fill_colours(void)
     lab_result_free(&r);
 }
 
-/* The fish's dorsal fin (light blue) touches its body (light cyan). */
-static void fish_fin(void)
-{
-    char size[32];
-    open_canvas(0, size, sizeof size);
-    struct lab_result r;
-    struct lab_args a;
-    char err[128];
-    const struct lab_module *m = lab_find("figures");
-    CHECK(lab_args_defaults(m, &a) == 0 && lab_args_set(&a, "figure", "fish", err, sizeof err) == 0);
-    CHECK(lab_run(&a, &r) == 0);
-    cleardevice();
-    m->draw(&a, &r);
-    int touching = 0;
-    for (int y = 1; y < getmaxy(); y++)
-        for (int x = 1; x < getmaxx(); x++)
-            if (getpixel(x, y) == LIGHTBLUE)
-                for (int dy = -1; dy <= 1; dy++)
-                    for (int dx = -1; dx <= 1; dx++)
-                        touching += getpixel(x + dx, y + dy) == LIGHTCYAN;
-    CHECK_MSG(touching > 0, "the fin floats above the body");
-    lab_result_free(&r);
-    closegraph();
-    unsetenv("BGI_SIZE");
-}
-
 int main(void)
 {
     setenv("BGI_BACKEND", "memory", 1);
     nothing_cut();
     named_defects();
-    named_defects_shown();
     rendered();
     every_experiment_steps();
-    fish_fin();
-    scenes_use_the_canvas();
-    scaled_object_fits();
     seed_fill_colours();
     return check_done("test_views");
 }

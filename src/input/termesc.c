@@ -78,6 +78,23 @@ static void finish(bgi_termesc *e, bgi_keyq *q)
         put_ext(q, scan);
 }
 
+/* One byte of a string sequence (APC, DCS, OSC), ended by ST (ESC \\) or BEL. */
+static void string_byte(bgi_termesc *e, unsigned char b)
+{
+    bool st = b == 7 || (b == '\\' && e->buf[e->len - 1] == 27);
+    if (st) { /* whole: a reply, dropped */
+        e->len = 0;
+        return;
+    }
+    if (e->len >= (int)sizeof e->buf) {
+        /* longer than any key: its middle is forgotten, the rest still
+         * absorbed up to its end (the last byte kept: it may be ST's ESC) */
+        e->buf[2] = e->buf[e->len - 1];
+        e->len = 3;
+    }
+    e->buf[e->len++] = b;
+}
+
 static void put_unicode(bgi_keyq *q, unsigned cp)
 {
     unsigned char c = bgi_cp437_from_unicode(cp);
@@ -112,7 +129,19 @@ void bgi_termesc_feed(bgi_termesc *e, unsigned char b, bgi_keyq *q)
         } /* stray continuation bytes and invalid leads are dropped */
         return;
     }
+    if (e->len >= 2 && (e->buf[1] == '_' || e->buf[1] == 'P' || e->buf[1] == ']')) {
+        string_byte(e, b);
+        return;
+    }
     if (e->len == 1) {
+        /* a terminal's string reply (the kitty graphics answer ESC _ G ...
+         * ESC \, DCS and OSC answers) that came after the backend stopped
+         * waiting: it is dropped once whole; typed (Alt+_, Alt+P, Alt+])
+         * it stays unfinished and the timeout gives its keys as before */
+        if (b == '_' || b == 'P' || b == ']') {
+            e->buf[e->len++] = b;
+            return;
+        }
         if (b == '[' || b == 'O') {
             e->buf[e->len++] = b;
             return;

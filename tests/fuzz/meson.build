@@ -10,6 +10,7 @@ fuzz_targets = {
   'image' : files('fuzz_image.c'),
   'check-stdin' : files('fuzz_check_stdin.c', '../../src/app/check_spec.c', '../../src/app/check_ref.c'),
   'kiosk_conf' : files('fuzz_kiosk_conf.c') + kiosk_conf_src,
+  'termesc' : files('fuzz_termesc.c'),
 }
 fuzz_target_deps = {
   # bgilab check's --stdin templates: the lab's modules, bgilab's check_spec.c

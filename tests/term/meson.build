@@ -1,5 +1,5 @@
 # The terminal backend (suite 'term'): pure parts, then real terminals
-# (tmux; xterm under Xvfb), each skipped (77) only when its tool is absent.
+# (tmux; xterm, kitty and mlterm under Xvfb), each skipped (77) only when its tool is absent.
 if chafa_dep.found()
   term_scene = executable('term-scene', 'scene.c', dependencies : barebgi_dep,
     include_directories : public_inc)
@@ -18,7 +18,11 @@ if chafa_dep.found() and python3.found()
   test('term-tmux', python3, args : [files('tmuxterm.py'), term_scene], suite : 'term',
     timeout : 240)
 endif
+# real X terminals under Xvfb (realterm.py, on xterminal.py): xterm and mlterm
+# in sixel, kitty in its graphics protocol, mlterm in iTerm2 images
 if chafa_dep.found() and python3.found()
-  test('term-xterm', python3, args : [files('xtermterm.py'), term_scene], suite : 'term',
-    timeout : 300)
+  foreach t : ['xterm', 'kitty', 'mlterm', 'mlterm-iterm']
+    test('term-' + t, python3, args : [files('realterm.py'), t, term_scene], suite : 'term',
+      timeout : 300)
+  endforeach
 endif

@@ -1,6 +1,6 @@
 /*
  * scene.c - the fixed scene the terminal tests look at, then keys and
- * mouse clicks reported to the file named by TERMTEST_LOG (one per line),
+ * mouse clicks (getmouseclick, then mousex/mousey) reported to the file named by TERMTEST_LOG (one per line),
  * until 'q' ('p' prints on the graphics screen, 'r' restorecrtmode and
  * prints, 'g' back to graphics, 'c' crashes). "scene N" plays N animation frames
  * (delay(1) each) first. On the 640x480 VGAHI canvas: 16 colour bars
@@ -67,6 +67,7 @@ int main(int argc, char **argv)
             if (ismouseclick(WM_LBUTTONDOWN)) {
                 getmouseclick(WM_LBUTTONDOWN, &x, &y);
                 note("click", x, y);
+                note("at", mousex(), mousey());
             }
             delay(10);
         }

@@ -48,6 +48,15 @@ int main(void)
     EXPECT("\x1b[1;5D\x1b[1;5C\x1b[1;2A", 0, 0, 115, 0, 116, 0, 72); /* Ctrl+arrows */
     EXPECT("x\x1b[?1;2cy", 0, 'x', 'y');                       /* a terminal report: dropped */
     EXPECT("\x1b[99~z", 0, 'z');                               /* unknown key: dropped */
+    /* string replies that came late (after the terminal backend's query
+     * timeout): the kitty graphics answer, DCS, OSC (BEL-ended), a long one */
+    EXPECT("a\x1b_Gi=31;OK\x1b\\b", 0, 'a', 'b');
+    EXPECT("\x1bP1$r0m\x1b\\\x1b]11;rgb:0000/0000/0000\x07" "c", 0, 'c');
+    EXPECT("\x1b_Gi=31;ENOENT:a long error message from the terminal, longer than any key\x1b\\d",
+           0, 'd');
+    /* typed: Alt+_ and Alt+P alone are Esc and the key after the timeout */
+    EXPECT("\x1b_", 1, 27, '_');
+    EXPECT("\x1bPx", 1, 27, 'P', 'x');
     /* Esc: alone only after the timeout; followed by a key, Esc then the key */
     EXPECT("\x1b", 1, 27);
     EXPECT("\x1bx", 0, 27, 'x');

@@ -96,16 +96,18 @@ bool bgi_term_to_logical(const bgi_term_layout *L, int lw, int lh, int x, int y,
         long long sx = (long long)(x - 1 - L->c0) * SUB + SUB / 2;
         long long sy = (long long)(y - 1 - L->r0) * SUB + SUB / 2;
         if (pixels && L->cell_w > 0 && L->cell_h > 0) {
-            sx = ((long long)x - (long long)L->c0 * L->cell_w) * SUB / L->cell_w;
-            sy = ((long long)y - (long long)L->r0 * L->cell_h) * SUB / L->cell_h;
+            sx = ((long long)x - 1 - (long long)L->c0 * L->cell_w) * SUB / L->cell_w;
+            sy = ((long long)y - 1 - (long long)L->r0 * L->cell_h) * SUB / L->cell_h;
         }
         fx = sx < 0 ? -1 : sx * lw / L->sub_w;
         fy = sy < 0 ? -1 : sy * lh / L->sub_h;
     } else {
         long long dx, dy;
         if (pixels) {
-            dx = x;
-            dy = y;
+            /* 1016 counts pixels from 1, as cells are (xterm: the text
+             * area's first pixel is 1;1) */
+            dx = x - 1;
+            dy = y - 1;
         } else {
             dx = (long long)(x - 1) * L->cell_w + L->cell_w / 2;
             dy = (long long)(y - 1) * L->cell_h + L->cell_h / 2;

@@ -82,7 +82,7 @@ int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w
 void bgi_term_capacity(bgi_term_mode m, int cols, int rows, int cell_w, int cell_h, int *w, int *h);
 
 /* The logical pixel under terminal position (x, y): 1-based cells, or
- * pixels of the text area when pixels is true. False when outside the
+ * 1-based pixels of the text area when pixels is true (SGR 1016). False when outside the
  * picture (the position is then clamped to its edge). */
 bool bgi_term_to_logical(const bgi_term_layout *L, int lw, int lh, int x, int y, bool pixels,
                          int *lx, int *ly);

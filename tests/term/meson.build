@@ -25,4 +25,7 @@ if chafa_dep.found() and python3.found()
     test('term-' + t, python3, args : [files('realterm.py'), t, term_scene], suite : 'term',
       timeout : 300)
   endforeach
+  # the mouse: xdotool clicks -> the WinBGIm calls, xterm's pixel and mlterm's cell reports
+  test('term-mouse', python3, args : [files('mouseterm.py'), term_scene], suite : 'term',
+    timeout : 400)
 endif

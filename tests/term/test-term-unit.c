@@ -128,10 +128,15 @@ static void test_pointer(void)
     CHECK(bgi_term_to_logical(&L, 640, 480, 160, 60, false, &lx, &ly) && lx == 638 && ly == 476,
           "last cell -> %d,%d", lx, ly);
     bgi_term_fit(BGI_TERM_SIXEL, 640, 480, 120, 45, 6, 13, &L, &fell, &nc, &nr);
-    CHECK(bgi_term_to_logical(&L, 640, 480, 40, 43, true, &lx, &ly) && lx == 0 && ly == 0,
-          "pixel 40,43 -> %d,%d", lx, ly);
-    CHECK(bgi_term_to_logical(&L, 640, 480, 679, 522, true, &lx, &ly) && lx == 639 && ly == 479,
-          "pixel 679,522 -> %d,%d", lx, ly);
+    /* pixels count from 1 (xterm's 1016): the picture's first is pixel 41,44 */
+    CHECK(bgi_term_to_logical(&L, 640, 480, 41, 44, true, &lx, &ly) && lx == 0 && ly == 0,
+          "pixel 41,44 -> %d,%d", lx, ly);
+    CHECK(!bgi_term_to_logical(&L, 640, 480, 40, 43, true, &lx, &ly) && lx == 0 && ly == 0,
+          "pixel 40,43 is outside -> %d,%d", lx, ly);
+    CHECK(bgi_term_to_logical(&L, 640, 480, 680, 523, true, &lx, &ly) && lx == 639 && ly == 479,
+          "pixel 680,523 -> %d,%d", lx, ly);
+    CHECK(!bgi_term_to_logical(&L, 640, 480, 681, 524, true, &lx, &ly) && lx == 639 && ly == 479,
+          "pixel 681,524 is outside -> %d,%d", lx, ly);
     CHECK(!bgi_term_to_logical(&L, 640, 480, 1, 1, false, &lx, &ly) && lx == 0 && ly == 0,
           "outside, clamped: %d,%d", lx, ly);
     CHECK(!bgi_term_to_logical(&L, 640, 480, 120, 45, false, &lx, &ly) && lx == 639 && ly == 479,

@@ -8,6 +8,20 @@
 /* chafa's symbols are chosen on 8 x 8 pixels per cell */
 #define SUB 8
 
+/* How much smaller than a cell per 8x16 pixels symbols may go (each way). */
+#define MAX_REDUCTION 2
+
+/* The smallest box of the picture's aspect (cells of cw:ch) with a cell per
+ * px pixels across and py down at most. */
+static void min_box(int lw, int lh, int cw, int ch, int px, int py, int *cols, int *rows)
+{
+    int mc = (lw + px - 1) / px, mr = (lh + py - 1) / py;
+    long long kc = ((long long)mr * ch * lw + (long long)lh * cw - 1) / ((long long)lh * cw);
+    long long kr = ((long long)mc * cw * lh + (long long)lw * ch - 1) / ((long long)lw * ch);
+    *cols = (int)(kc > mc ? kc : mc);
+    *rows = (int)(kr > mr ? kr : mr);
+}
+
 static int fit_symbols(int lw, int lh, bgi_term_layout *L, int *need_cols, int *need_rows)
 {
     /* the cell's aspect: measured, else the usual 1:2 */
@@ -22,16 +36,25 @@ static int fit_symbols(int lw, int lh, bgi_term_layout *L, int *need_cols, int *
         if (nc > L->cols)
             nc = L->cols;
     }
-    /* at most 8 pixels across and 16 down per cell: less is not a picture */
-    int mc = (lw + 7) / 8, mr = (lh + 15) / 16;
-    if (nc < mc || nr < mr || nc < 1 || nr < 1) {
-        /* the smallest box of the picture's aspect with both */
-        long long kc = ((long long)mr * ch * lw + (long long)lh * cw - 1) / ((long long)lh * cw);
-        long long kr = ((long long)mc * cw * lh + (long long)lw * ch - 1) / ((long long)lw * ch);
-        *need_cols = (int)(kc > mc ? kc : mc);
-        *need_rows = (int)(kr > mr ? kr : mr);
+    /* Every pixel shows (as a sixth of a sextant, say) with a cell per 8
+     * pixels across and 16 down: 80x30 cells for 640x480. A standard 80x24
+     * terminal is smaller; it still gets the picture, down-scaled (a cell
+     * per 10x20 pixels there: fills, bars and discs as drawn, one-pixel
+     * lines fainter), with a notice. Below a cell per 16x32 pixels (40x15
+     * cells for 640x480) it is no picture any more: the window is refused
+     * with the size it needs. */
+    int full_c, full_r, need_c, need_r;
+    min_box(lw, lh, cw, ch, 8, 16, &full_c, &full_r);
+    min_box(lw, lh, cw, ch, MAX_REDUCTION * 8, MAX_REDUCTION * 16, &need_c, &need_r);
+    if (nc < (lw + MAX_REDUCTION * 8 - 1) / (MAX_REDUCTION * 8) ||
+        nr < (lh + MAX_REDUCTION * 16 - 1) / (MAX_REDUCTION * 16) || nc < 1 || nr < 1) {
+        *need_cols = need_c;
+        *need_rows = need_r;
         return -ENOSPC;
     }
+    L->reduced = nc < (lw + 7) / 8 || nr < (lh + 15) / 16;
+    L->full_cols = full_c;
+    L->full_rows = full_r;
     L->mode = BGI_TERM_SYMBOLS;
     L->nc = nc;
     L->nr = nr;

@@ -248,7 +248,17 @@ static ChafaCanvas *new_canvas(term *t, int cols, int rows, int cell_h)
         chafa_canvas_config_set_preprocessing_enabled(cfg, FALSE);
     } else {
         chafa_canvas_config_set_cell_geometry(cfg, t->L.cell_w, cell_h);
-        chafa_canvas_config_set_canvas_mode(cfg, CHAFA_CANVAS_MODE_TRUECOLOR);
+        /* Sixel: xterm's fixed 240 colours (the 6x6x6 cube and the grey
+         * ramp), not a palette built per frame. libchafa 1.12's per-frame
+         * palette (median cut of a sample) merges a page's rarer colours:
+         * the kiosk's yellow title came out (197,197,143), its white text
+         * (238,238,238), and each damaged band got a palette of its own. The
+         * fixed one gives every EGA colour within 10/255 (85 is shown as 95,
+         * 170 as 175), the same colour in every band, and costs a third of
+         * the time (no palette to build). Kitty and iTerm2 take 24-bit RGB. */
+        chafa_canvas_config_set_canvas_mode(cfg, t->L.mode == BGI_TERM_SIXEL
+                                                     ? CHAFA_CANVAS_MODE_INDEXED_240
+                                                     : CHAFA_CANVAS_MODE_TRUECOLOR);
         chafa_canvas_config_set_dither_mode(cfg, CHAFA_DITHER_MODE_NONE);
     }
     ChafaCanvas *c = chafa_canvas_new(cfg);
@@ -583,7 +593,12 @@ static int term_open(bgi_display *d, int w, int h, char *why, size_t whylen)
              "\033[?7h\033[?25h\033[?1049l",
              t->L.mode == BGI_TERM_KITTY ? "\033_Ga=d,d=A\033\\" : "");
     const char *where = is_linux_vt(t->fd) ? "a Linux console" : tn;
-    if (t->L.mode == BGI_TERM_SYMBOLS)
+    if (t->L.mode == BGI_TERM_SYMBOLS && t->L.reduced)
+        bgi_log_info("term: %s in symbols mode (%s; %s), %dx%d cells for %dx%d: reduced, "
+                     "thin lines may fade; %dx%d cells show every pixel", where,
+                     colour_name(t->cmode), how, t->L.nc, t->L.nr, w, h, t->L.full_cols,
+                     t->L.full_rows);
+    else if (t->L.mode == BGI_TERM_SYMBOLS)
         bgi_log_info("term: %s in symbols mode (%s; %s), %dx%d cells for %dx%d", where,
                      colour_name(t->cmode), how, t->L.nc, t->L.nr, w, h);
     else

@@ -63,15 +63,20 @@ typedef struct bgi_term_layout {
     int scale;          /* pixel modes: device pixels per logical pixel */
     int px, py;         /* pixel modes: the picture's offset inside its box */
     int sub_w, sub_h;   /* symbols mode: the box in chafa's 8x8 sub-pixels */
+    bool reduced;       /* symbols mode: fewer cells than a cell per 8x16 pixels */
+    int full_cols, full_rows; /* symbols mode: the window that shows every pixel */
 } bgi_term_layout;
 
 /*
  * Fits lw x lh into the window in mode m. Pixel modes scale by an integer
  * and keep the bottom row free (an image touching it would scroll the
- * screen), and 5 pixels above it (a sixel image is sent in rows of 6); when not even scale 1 fits, symbols mode is used and *fellback
- * says so. Symbols mode needs one cell per 8 pixels across and 16 down at
- * most (a cell is about twice as tall as wide). Returns 0, or -ENOSPC with
- * the size needed in *need_cols x *need_rows.
+ * screen), and 5 pixels above it (a sixel image is sent in rows of 6);
+ * when not even scale 1 fits, symbols mode is used and *fellback says so.
+ * Symbols mode shows every pixel with one cell per 8 pixels across and 16
+ * down (a cell is about twice as tall as wide); a smaller window down to
+ * one cell per 16x32 pixels gets the picture reduced (L->reduced, and
+ * L->full_cols x full_rows is the window for every pixel). Returns 0, or
+ * -ENOSPC with the size needed in *need_cols x *need_rows.
  */
 int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w, int cell_h,
                  bgi_term_layout *out, bool *fellback, int *need_cols, int *need_rows);

@@ -21,10 +21,13 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <chafa.h>
+
 #include "barebgi.h"
 #include "graphics.h"
 #include "bgi/ctx.h"
 #include "bgi/internal.h"
+#include "display/convert.h"
 #include "display/display.h"
 
 static double now(void)
@@ -175,6 +178,44 @@ static void bench_mode(const char *mode, int cols, int rows, double scale)
     bgi_display_close(&d);
 }
 
+/* What the backend pays before libchafa: the page through the palette into
+ * the RGB frame chafa reads (the converter every backend shares), beside
+ * memcpy of the frame's bytes; at scales 1 and 2 (sixel and kitty frames
+ * are device pixels). */
+static void time_convert(bgi_canvas *page, const uint32_t *lut, double scale)
+{
+    for (int s = 1; s <= 2; s++) {
+        size_t pitch = (size_t)640 * s * 3, bytes = pitch * 480 * (size_t)s;
+        uint8_t *frame = malloc(bytes), *copy = malloc(bytes);
+        bgi_surface dst = { frame, pitch, 640 * s, 480 * s, BGI_PIX_BGR888 };
+        bgi_converter cv;
+        if (!frame || !copy || bgi_converter_init(&cv, &dst, 640, 480, s) != 0)
+            return;
+        bgi_rect all = { 0, 0, 639, 479 };
+        int n = scale_n(scale, 200);
+        double bestc = 1e9, bestm = 1e9;
+        for (int rep = 0; rep < 5; rep++) {
+            double c = cpu();
+            for (int i = 0; i < n; i++)
+                bgi_convert(&cv, page, lut, all);
+            double dc = (cpu() - c) / n;
+            c = cpu();
+            for (int i = 0; i < n; i++) {
+                memcpy(copy, frame, bytes);
+                __asm__ volatile("" : : "r"(copy) : "memory");
+            }
+            double dm = (cpu() - c) / n;
+            bestc = dc < bestc ? dc : bestc;
+            bestm = dm < bestm ? dm : bestm;
+        }
+        printf("term convert x%d  page -> RGB frame  %7.3f ms (memcpy of its %zu bytes %.3f ms: "
+               "convert at %.0f%% of memcpy)\n", s, bestc * 1e3, bytes, bestm * 1e3, 100 * bestm / bestc);
+        bgi_converter_free(&cv);
+        free(frame);
+        free(copy);
+    }
+}
+
 /* libchafa's command on the same frame (a PNG), output to a file. */
 static void bench_chafa(const char *format, const char *size, const char *png, double scale)
 {
@@ -203,7 +244,7 @@ static void bench_chafa(const char *format, const char *size, const char *png, d
         bytes = ftell(f);
         fclose(f);
     }
-    printf("chafa %-7s command    %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9ld bytes/frame "
+    printf("chafa %-13s command %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9ld bytes/frame "
            "(a process, PNG load)\n", format, 1 / best, best * 1e3, bestc * 1e3, bytes);
 }
 
@@ -235,10 +276,19 @@ int main(int argc, char **argv)
     pthread_create(&th[0], NULL, drain, &master);
     pthread_create(&th[1], NULL, drain, &pipe_rd);
     printf("640x480 16-colour scene; pty of 120x45 cells of 6x13 pixels (symbols: 160x60 cells)\n");
+    time_convert(&g->pages[g->visual], bgi_palette_lut(g), scale);
     bench_mode("sixel", 120, 45, scale);
+    /* chafa's worker threads (one per core by default) spread the work; one
+     * thread is what a loaded machine, or a one-core board, gives */
+    int threads = chafa_get_n_threads();
+    chafa_set_n_threads(1);
+    printf("(one chafa thread)\n");
+    bench_mode("sixel", 120, 45, scale);
+    chafa_set_n_threads(threads);
     bench_mode("kitty", 120, 45, scale);
     bench_mode("symbols", 160, 60, scale);
     bench_chafa("sixels", "108x37", png, scale);
+    bench_chafa("sixels -c 240", "108x37", png, scale);
     bench_chafa("kitty", "108x37", png, scale);
     bench_chafa("symbols", "160x60", png, scale);
     unsetenv("BGI_SNAPSHOT");

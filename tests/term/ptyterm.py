@@ -253,16 +253,26 @@ check("term: standard output is not a terminal" in t.stderr, "pipe: the notice: 
 check("ready 64 48" in t.lines() and b"\033" not in piped and b"\033" not in t.out,
       "pipe: memory backend, no escapes anywhere")
 
-# 8. a window too small: said at open (auto: memory); shrinking while running shows a notice
+# 8. the standard 80x24 (no pixel size known): the picture, reduced, and said so
+t = Term({"BGI_BACKEND": "term"}, answer=VT220, size=(24, 80, 0, 0))
+check(t.wait_log("ready"), "80x24: the scene starts")
+t.type(b"q")
+t.finish()
+check("64x24 cells for 640x480: reduced, thin lines may fade; 80x30 cells show every pixel" in
+      t.stderr, "80x24: the notice: %r" % t.stderr)
+check(b"\033[1;9H" in t.out and b"\033[24;9H" in t.out and t.out.endswith(LEAVE),
+      "80x24: the picture's 24 rows from column 9, then restored")
+
+# 9. a window too small: said at open (auto: memory); shrinking while running shows a notice
 t = Term({"BGI_BACKEND": "term"}, size=(12, 40, 240, 156))
 t.finish()
-check("too small for 640x480: it needs 87x30" in t.stderr, "small: the notice: %r" % t.stderr)
+check("too small for 640x480: it needs 44x15" in t.stderr, "small: the notice: %r" % t.stderr)
 check(ENTER not in t.out and "initgraph-failed -2 0" in t.lines(), "small: nothing drawn")
 t = Term({"BGI_BACKEND": "term"}, answer=VT220, size=(60, 160, 0, 0))
 check(t.wait_log("ready"), "shrink: the scene starts")
 n = len(t.out)
-t.resize(20, 50)
-check(t.wait(lambda: b"50x20 cells; 640x480 needs 80x30" in t.out[n:]),
+t.resize(12, 30)
+check(t.wait(lambda: b"30x12 cells; 640x480 needs 40x15" in t.out[n:]),
       "shrink: the notice in the window")
 n = len(t.out)
 t.resize(60, 200)
@@ -273,7 +283,7 @@ t.type(b"q")
 t.finish()
 check(t.out.endswith(LEAVE), "shrink: restored")
 
-# 9. restorecrtmode: the normal screen with the program's text; setgraphmode: back
+# 10. restorecrtmode: the normal screen with the program's text; setgraphmode: back
 t = Term({"BGI_BACKEND": "term"}, answer=VT220, size=(60, 160, 0, 0))
 check(t.wait_log("ready"), "crt: the scene starts")
 n = len(t.out)
@@ -293,7 +303,7 @@ check(b"hello" not in t.out[n:], "textlayer: not as terminal text")
 t.type(b"q")
 t.finish()
 
-# 10. animation: at most ~30 frames a second, each only the damaged band
+# 11. animation: at most ~30 frames a second, each only the damaged band
 t = Term({"BGI_BACKEND": "term"}, args=["400"])
 check(t.wait_log("ready", 30), "anim: the animation plays")
 elapsed = time.time() - t.t0

@@ -104,12 +104,23 @@ static void test_layout(void)
     /* wider window: height-limited, centred */
     CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 200, 60, 0, 0, &L, &fell, &nc, &nr) == 0 &&
           L.nc == 160 && L.c0 == 20, "centred %d at %d", L.nc, L.c0);
-    /* 80x30 is the least for 640x480 */
-    CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 80, 30, 0, 0, &L, &fell, &nc, &nr) == 0, "80x30");
-    CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 80, 24, 0, 0, &L, &fell, &nc, &nr) == -ENOSPC &&
-          nc == 80 && nr == 30, "80x24 needs %dx%d", nc, nr);
+    /* 80x30 shows every pixel of 640x480 */
+    CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 80, 30, 0, 0, &L, &fell, &nc, &nr) == 0 &&
+          !L.reduced, "80x30");
+    /* 80x24, the standard terminal: reduced to 64x24 (a cell per 10x20 pixels), centred */
+    CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 80, 24, 0, 0, &L, &fell, &nc, &nr) == 0 &&
+          L.reduced && L.nc == 64 && L.nr == 24 && L.c0 == 8 && L.full_cols == 80 &&
+          L.full_rows == 30, "80x24: %dx%d at %d, reduced %d (full %dx%d)", L.nc, L.nr, L.c0,
+          L.reduced, L.full_cols, L.full_rows);
+    /* 40x15 is the least (a cell per 16x32 pixels); one less either way is refused */
+    CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 40, 15, 0, 0, &L, &fell, &nc, &nr) == 0 &&
+          L.reduced && L.nc == 40 && L.nr == 15, "40x15: %dx%d", L.nc, L.nr);
+    CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 39, 30, 0, 0, &L, &fell, &nc, &nr) == -ENOSPC &&
+          nc == 40 && nr == 15, "39x30 needs %dx%d", nc, nr);
+    CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 80, 14, 0, 0, &L, &fell, &nc, &nr) == -ENOSPC &&
+          nc == 40 && nr == 15, "80x14 needs %dx%d", nc, nr);
     CHECK(bgi_term_fit(BGI_TERM_SIXEL, 640, 480, 40, 12, 6, 13, &L, &fell, &nc, &nr) == -ENOSPC &&
-          nc == 87 && nr == 30, "40x12 (cells 6x13) needs %dx%d", nc, nr);
+          nc == 44 && nr == 15, "40x12 (cells 6x13) needs %dx%d", nc, nr);
     CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 0, 0, 0, 0, &L, &fell, &nc, &nr) == -EINVAL,
           "no window");
     CHECK(bgi_term_fit(BGI_TERM_SYMBOLS, 640, 480, 1, 100000, 0, 0, &L, &fell, &nc, &nr) == -ENOSPC,

@@ -158,6 +158,24 @@ def picture_ok(c0, what):
               "%s: nothing left of the picture" % what)
 
 
+def reduced_ok(what):
+    """80x24: the box is 64x24 cells from column 8; a bar of 40 pixels is 4
+    cells, the bars' 120 rows are 6 cell rows: each its exact colour."""
+    def bars():
+        g = cells()
+        if len(g) < 24 or any(len(r) < 72 for r in g[:6]):
+            return None
+        return [(r, c, shown(g[r][8 + c]), EGA[c // 4]) for r in range(6) for c in range(64)
+                if shown(g[r][8 + c]) != EGA[c // 4] and not (c < 4 and shown(g[r][8 + c]) is None)]
+    wait(lambda: bars() == [], 20)
+    bad = bars()
+    check(bad == [], "%s: 16 colour bars of 4 cells, each its exact colour (%s wrong, e.g. %s)" %
+          (what, None if bad is None else len(bad), (bad or [])[:3]))
+    g = cells()
+    check(all(g[r][c] == (" ", None, None) for r in range(24) for c in list(range(8)) + list(range(72, 80))),
+          "%s: nothing beside the picture" % what)
+
+
 def pane(fmt):
     return tmux("display-message", "-p", "-t", "s", fmt).strip()
 
@@ -178,9 +196,12 @@ try:
     picture_ok(0, "160x60")
     tmux("resize-window", "-t", "s", "-x", "200", "-y", "60")
     picture_ok(20, "resized to 200x60")
-    tmux("resize-window", "-t", "s", "-x", "50", "-y", "20")
-    check(wait(lambda: "50x20 cells; 640x480 needs 80x30" in tmux("capture-pane", "-p", "-t", "s")),
-          "resized to 50x20: the notice")
+    # the standard 80x24: the picture reduced to 64x24 cells (10x20 pixels each), centred
+    tmux("resize-window", "-t", "s", "-x", "80", "-y", "24")
+    reduced_ok("resized to 80x24")
+    tmux("resize-window", "-t", "s", "-x", "30", "-y", "12")
+    check(wait(lambda: "30x12 cells; 640x480 needs 40x15" in tmux("capture-pane", "-p", "-t", "s")),
+          "resized to 30x12: the notice")
     tmux("resize-window", "-t", "s", "-x", "160", "-y", "60")
     picture_ok(0, "back to 160x60")
     tmux("send-keys", "-t", "s", "Up", "F1", "q")

@@ -387,20 +387,37 @@ static void leave_screen(term *t)
     bgi_restore_tty_output_done();
 }
 
-/* The notice shown in the window while it is too small (and nothing else). */
+/* The notice shown in the window while it is too small (and nothing else),
+ * wrapped at its width and centred (a narrow window must still say it all). */
 static void show_too_small(term *t)
 {
-    char l1[] = "barebgi: the window is too small", l2[120];
-    snprintf(l2, sizeof l2, "%dx%d cells; %dx%d needs %dx%d", t->L.cols, t->L.rows, t->lw, t->lh,
-             t->need_cols, t->need_rows);
+    char msg[160];
+    snprintf(msg, sizeof msg, "barebgi: the window is too small: %dx%d cells; %dx%d needs %dx%d",
+             t->L.cols, t->L.rows, t->lw, t->lh, t->need_cols, t->need_rows);
+    int cols = t->L.cols > 0 ? t->L.cols : 1, rows = t->L.rows > 0 ? t->L.rows : 1;
+    /* greedy word wrap: [start, end) of each line */
+    int starts[40], lens[40], n = 0;
+    for (int at = 0, len = (int)strlen(msg); at < len && n < 40;) {
+        while (msg[at] == ' ')
+            at++;
+        int end = at + cols < len ? at + cols : len;
+        if (end < len) { /* break at the last space that fits, else cut the word */
+            int sp = end;
+            while (sp > at && msg[sp] != ' ')
+                sp--;
+            if (sp > at)
+                end = sp;
+        }
+        starts[n] = at;
+        lens[n++] = end - at;
+        at = end;
+    }
+    if (n > rows)
+        n = rows;
     GString *out = g_string_new("\033[0m\033[40m\033[2J");
-    const char *lines[2] = { l1, l2 };
-    for (int i = 0; i < 2; i++) {
-        int len = (int)strlen(lines[i]);
-        if (len > t->L.cols)
-            len = t->L.cols > 0 ? t->L.cols : 0;
-        emit_pos(t, out, (t->L.cols - len) / 2, t->L.rows / 2 - 1 + i);
-        g_string_append_len(out, lines[i], len);
+    for (int i = 0; i < n; i++) {
+        emit_pos(t, out, (cols - lens[i]) / 2, (rows - n) / 2 + i);
+        g_string_append_len(out, msg + starts[i], lens[i]);
     }
     write_all(t->fd, out->str, out->len);
     g_string_free(out, TRUE);

@@ -109,12 +109,34 @@ static void scene(void)
 
 static int scale_n(double scale, int n) { return (int)(n * scale) + 1; }
 
-/* n presents, best of 3: the whole page, or (square) an animation frame in
- * which one 32x32 square changes. */
-static void time_presents(bgi_display *d, bgi_canvas *page, const uint32_t *lut, const char *mode,
-                          const char *what, int n, bool square)
+/* CPU time of memcpy of bytes (the present table's yardstick), best of 5. */
+static double memcpy_cpu(size_t bytes)
 {
-    bgi_rect all = { 0, 0, 639, 479 }, sq = { 300, 200, 331, 231 };
+    uint8_t *a = calloc(1, bytes), *b = calloc(1, bytes);
+    double best = 1e9;
+    for (int rep = 0; rep < 5 && a && b; rep++) {
+        double c = cpu();
+        for (int i = 0; i < 50; i++) {
+            memcpy(b, a, bytes);
+            __asm__ volatile("" : : "r"(b) : "memory");
+        }
+        double dc = (cpu() - c) / 50;
+        best = dc < best ? dc : best;
+    }
+    free(a);
+    free(b);
+    return best;
+}
+
+/* n presents, best of 3: the whole page, or an animation frame in which one
+ * rectangle changes (a 32x32 square; a band of 32 whole rows, as the
+ * present table's bands); with the CPU time as a percentage of memcpy of
+ * the RGB frame bytes the change covers (the present table's measure). */
+static void time_presents(bgi_display *d, bgi_canvas *page, const uint32_t *lut, const char *mode,
+                          const char *what, int n, const bgi_rect *change)
+{
+    bgi_rect all = { 0, 0, 639, 479 }, sq = change ? *change : all;
+    bool square = change != NULL;
     double best = 1e9, bestc = 1e9;
     long long bytes = 0;
     for (int rep = 0; rep < 3; rep++) {
@@ -133,8 +155,9 @@ static void time_presents(bgi_display *d, bgi_canvas *page, const uint32_t *lut,
         best = dt / n < best ? dt / n : best;
         bestc = dc / n < bestc ? dc / n : bestc;
     }
-    printf("term %-8s %s %8.1f frames/s  %8.2f ms (cpu %7.2f ms)  %9lld bytes/frame\n", mode, what,
-           1 / best, best * 1e3, bestc * 1e3, bytes);
+    double mc = memcpy_cpu((size_t)(sq.x1 - sq.x0 + 1) * (size_t)(sq.y1 - sq.y0 + 1) * 3);
+    printf("term %-8s %s %8.1f frames/s  %8.2f ms (cpu %7.2f ms, %5.2f%% of memcpy)  %9lld "
+           "bytes/frame\n", mode, what, 1 / best, best * 1e3, bestc * 1e3, 100 * mc / bestc, bytes);
 }
 
 static void bench_mode(const char *mode, int cols, int rows, double scale)
@@ -173,8 +196,10 @@ static void bench_mode(const char *mode, int cols, int rows, double scale)
     bgi_rect all = { 0, 0, 639, 479 };
     d.ops->present(&d, page, lut, all, true); /* the first frame also clears */
 
-    time_presents(&d, page, lut, mode, "full frame  ", scale_n(scale, 40), false);
-    time_presents(&d, page, lut, mode, "32x32 damage", scale_n(scale, 200), true);
+    bgi_rect square = { 300, 200, 331, 231 }, band = { 0, 200, 639, 231 };
+    time_presents(&d, page, lut, mode, "full frame  ", scale_n(scale, 40), NULL);
+    time_presents(&d, page, lut, mode, "32x32 damage", scale_n(scale, 200), &square);
+    time_presents(&d, page, lut, mode, "32-row band ", scale_n(scale, 100), &band);
     bgi_display_close(&d);
 }
 

@@ -17,6 +17,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
+import shots  # noqa: E402  (PPM files and polling a screen, shared with tests/term)
+
 SKIP = 77
 STEPS = ["fill", "pageB", "damage1", "damage2"]
 
@@ -203,28 +206,7 @@ def build_initramfs(out, cfg, probe, lab, bgilab, guest_script, busybox, moddir)
 
 # ---------------------------------------------------------------- PPM
 
-def read_ppm(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    fields, pos = [], 0
-    while len(fields) < 4:
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b"#":
-            pos = data.index(b"\n", pos)
-            continue
-        start = pos
-        while not data[pos:pos + 1].isspace():
-            pos += 1
-        fields.append(data[start:pos])
-    pos += 1
-    if fields[0] != b"P6" or int(fields[3]) != 255:
-        raise ValueError(f"{path}: not an 8-bit P6 PPM")
-    w, h = int(fields[1]), int(fields[2])
-    px = data[pos:pos + w * h * 3]
-    if len(px) != w * h * 3:
-        raise ValueError(f"{path}: truncated")
-    return w, h, px
+read_ppm = shots.read_ppm
 
 
 def quantiser(fmt):
@@ -272,9 +254,7 @@ def compare(expected_path, shot_path, fmt):
     return True, f"{dw}x{dh} scale {s} at {ox},{oy}: all pixels match"
 
 
-def write_ppm(path, w, h, px):
-    with open(path, "wb") as f:
-        f.write(b"P6\n%d %d\n255\n" % (w, h) + bytes(px))
+write_ppm = shots.write_ppm
 
 
 def with_cursor(page_path, shape, x, y, out_path):
@@ -589,20 +569,16 @@ def main():
         may still show the previous one)."""
         name = f"kiosk-{k}-{KIOSK[k][0]}"
         path = os.path.join(out, name + ".ppm")
-        ok, msg = False, "screendump never settled"
-        end = time.monotonic() + 15
-        while time.monotonic() < end:
-            if vm.screendump(path):
-                try:
-                    dw, dh, _ = read_ppm(path)
-                    ok, msg = compare(expect_kiosk(k, (dw, dh)), path, lab_fmt)
-                except (OSError, ValueError) as e:
-                    ok, msg = False, f"no memory rendering: {e}"
-                    break
-                if ok:
-                    break
-            time.sleep(0.3)
-        result(ok, f"screen-{name}", msg)
+
+        def judge(_):
+            try:
+                dw, dh, _ = read_ppm(path)
+                return compare(expect_kiosk(k, (dw, dh)), path, lab_fmt)
+            except (OSError, ValueError) as e:
+                return False, f"no memory rendering: {e}"
+        ok, msg, _ = shots.poll(lambda: path if vm.screendump(path) else None, judge, 15, 0.3)
+        result(ok, f"screen-{name}", msg if msg != "no picture could be taken" else
+               "screendump never settled")
         return ok
 
     def lab_hash():

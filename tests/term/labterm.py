@@ -5,7 +5,7 @@ with keys, against the memory backend's pictures of the same screens.
       screens out for the window (720x567 and 960x762 pixels), each screen's
       screenshot is the memory backend's --snapshot-dir picture at that size
       within the sixel palette's tolerance; then `bgilab run dda-line`
-      stepped with Right; the terminal is usable afterwards
+      stepped with Home, Right, Right; the terminal is usable afterwards
   tmux (symbols), two pane sizes: the kiosk fills the pane (800x480 and
       1280x800: a cell per 8x16 pixels), and every cell whose 8x16 pixels are
       of one colour in the memory backend's picture shows that colour; the
@@ -14,12 +14,11 @@ with keys, against the memory backend's pictures of the same screens.
 usage: labterm.py BGILAB xterm|tmux   exit 77 when a tool is missing
 """
 import os
-import re
 import subprocess
 import sys
 import tempfile
-import time
 
+import tmuxcells
 import xterminal as xt
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
@@ -31,6 +30,8 @@ check = xt.Checks()
 KIOSK = [("menu", "Down"), ("menu-down", "Return"), ("form", "Return"), ("view", "Escape"),
          ("form-back", "Escape"), ("menu-back", "Escape")]
 SCRIPT = {"Down": "{down}", "Return": "\r", "Escape": "\x1b", "Right": "{right}"}
+# sixel in xterm's fixed 240 colours: the EGA colours within 10/255 (85 shows as 95)
+SIXEL_TOL = 10
 TMUXKEY = {"Down": "Down", "Return": "Enter", "Escape": "Escape", "Right": "Right"}
 
 
@@ -65,7 +66,7 @@ def on_xterm():
                   (tag, xt.read(err)))
             for k, (name, key) in enumerate(KIOSK):
                 # the kiosk fills the window: its picture at 0,0
-                bad, off, img = x.match(win, "%s-%d-%s" % (tag, k, name), screens[k], 0, 0, 8,
+                bad, off, img = x.match(win, "%s-%d-%s" % (tag, k, name), screens[k], 0, 0, SIXEL_TOL,
                                         timeout=40)
                 check(bad == 0, "%s: screen %d (%s) is the memory kiosk's at %dx%d (%s pixels "
                       "differ, offset %s)" % (tag, k, name, size[0], size[1], bad, off))
@@ -73,19 +74,23 @@ def on_xterm():
             x.usable(tag + " after Esc", modes, win)
             x.stop(p)
 
-        # bgilab run: the stepping view at 640x480, two steps on
+        # bgilab run: the stepping view at 640x480, at first (the last step) and at step 2
+        first = xt.memory_snapshot(BGILAB, ["run", "dda-line"], os.path.join(x.tmp, "run0.ppm"))
         ref = xt.memory_snapshot(BGILAB, ["run", "dda-line"], os.path.join(x.tmp, "run.ppm"),
-                                 keys="{right}{right}q")
+                                 keys="{home}{right}{right}q")
+        check(first != ref, "run dda-line: Home Right Right changes the memory backend's picture")
         cmd, err, modes = x.shell_cmd("run", BGILAB + " run dda-line")
         p = x.start(["xterm", "-ti", "vt340", "-geometry", "120x45+0+0", "-fn", "fixed", "+sb",
                      "-bg", "black", "-fg", "white", "-b", "0", "-xrm", "XTerm*internalBorder: 0",
                      "-e", "sh", "-c", cmd])
         win = x.window("xterm")
-        check(xt.wait(lambda: "sixel mode" in xt.read(err), 60), "run: sixel mode: %r" % xt.read(err))
-        time.sleep(1)
-        x.keys(win, "Right", "Right", delay=300)
-        bad, off, img = x.match(win, "run-dda-line", ref, 40, 43, 8, timeout=40)
-        check(bad == 0, "run dda-line: after Right Right the screenshot is the memory backend's "
+        # bgilab keeps the display's notice to itself unless opening fails: the picture says it
+        bad, off, img = x.match(win, "run-dda-line-0", first, 40, 43, SIXEL_TOL, timeout=60)
+        check(bad == 0, "run dda-line: the first screen is the memory backend's (%s pixels differ, "
+              "offset %s)" % (bad, off))
+        x.keys(win, "Home", "Right", "Right", delay=300)
+        bad, off, img = x.match(win, "run-dda-line", ref, 40, 43, SIXEL_TOL, timeout=40)
+        check(bad == 0, "run dda-line: after Home Right Right (step 2 of 6) the screenshot is the memory backend's "
               "(%s pixels differ, offset %s)" % (bad, off))
         x.keys(win, "q")
         x.usable("run after q", modes, win)
@@ -109,49 +114,12 @@ def on_tmux():
                               capture_output=True, text=True).stdout
 
     def cells():
-        """capture-pane -e: rows of (char, fg, bg), 24-bit colours or None."""
-        grid = []
-        for line in tmux("capture-pane", "-e", "-N", "-p", "-t", "s").split("\n"):
-            fg = bg = None
-            rev = False
-            row = []
-            i = 0
-            while i < len(line):
-                m = re.match(r"\033\[([0-9;]*)m", line[i:])
-                if m:
-                    ps = [int(v) if v else 0 for v in m.group(1).split(";")]
-                    j = 0
-                    while j < len(ps):
-                        q = ps[j]
-                        if q == 0:
-                            fg = bg = None
-                            rev = False
-                        elif q == 7:
-                            rev = True
-                        elif q == 27:
-                            rev = False
-                        elif q in (38, 48) and j + 1 < len(ps) and ps[j + 1] == 2:
-                            c = tuple(ps[j + 2:j + 5])
-                            if q == 38:
-                                fg = c
-                            else:
-                                bg = c
-                            j += 4
-                        elif q == 39:
-                            fg = None
-                        elif q == 49:
-                            bg = None
-                        j += 1
-                    i += m.end()
-                    continue
-                row.append((line[i], bg if rev else fg, fg if rev else bg))
-                i += 1
-            grid.append(row)
-        return grid
+        return tmuxcells.parse(tmux("capture-pane", "-e", "-N", "-p", "-t", "s"))
 
     def shown(cell):
-        ch, fg, bg = cell
-        return (bg or (0, 0, 0)) if ch == " " else (fg or (0, 0, 0)) if ch == "\u2588" else None
+        """A uniform cell's colour; the default colours are black (the backend's own)."""
+        c = tmuxcells.shown(cell)
+        return (0, 0, 0) if c is None else None if isinstance(c[0], str) else c
 
     def compare(pic, cols, rows):
         """(uniform cells, of which wrong, first wrong) of pic against the pane."""

@@ -25,6 +25,11 @@ if chafa_dep.found() and python3.found()
     test('term-' + t, python3, args : [files('realterm.py'), t, term_scene], suite : 'term',
       timeout : 300)
   endforeach
+  # bgilab's kiosk (two window sizes) and run view, in xterm (sixel) and tmux (symbols)
+  foreach where : ['xterm', 'tmux']
+    test('term-lab-' + where, python3, args : [files('labterm.py'), bgilab, where],
+      suite : 'term', timeout : 600)
+  endforeach
   # the mouse: xdotool clicks -> the WinBGIm calls, xterm's pixel and mlterm's cell reports
   test('term-mouse', python3, args : [files('mouseterm.py'), term_scene], suite : 'term',
     timeout : 400)

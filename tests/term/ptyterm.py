@@ -271,9 +271,9 @@ check(ENTER not in t.out and "initgraph-failed -2 0" in t.lines(), "small: nothi
 t = Term({"BGI_BACKEND": "term"}, answer=VT220, size=(60, 160, 0, 0))
 check(t.wait_log("ready"), "shrink: the scene starts")
 n = len(t.out)
-t.resize(12, 30)
-check(t.wait(lambda: b"30x12 cells; 640x480 needs 40x15" in t.out[n:]),
-      "shrink: the notice in the window")
+t.resize(12, 36)
+check(t.wait(lambda: b"36x12 cells; 640x480 needs 40x15" in t.out[n:]),
+      "shrink: the notice in the window (its second line)")
 n = len(t.out)
 t.resize(60, 200)
 # bigger again: the picture, 160 cells wide from column 21
@@ -310,10 +310,14 @@ elapsed = time.time() - t.t0
 t.type(b"q")
 t.finish()
 dcs = [m.start() for m in re.finditer(rb"\033P", t.out)]
-sizes = [t.out.find(b"\033\\", s) - s for s in dcs]
+# each sixel image's size from its raster attributes ("Pan;Pad;Ph;Pv: pixels)
+sizes = []
+for s in dcs:
+    m = re.compile(rb'"\d+;\d+;(\d+);(\d+)').search(t.out, s, s + 40)
+    sizes.append(int(m.group(1)) * int(m.group(2)) if m else None)
 check(2 <= len(dcs) <= elapsed / 0.033 + 3, "anim: %d frames in %.2f s" % (len(dcs), elapsed))
-check(len(sizes) >= 2 and max(sizes[1:]) * 10 < sizes[0],
-      "anim: frames after the first are bands (%s of %d bytes)" % (sizes[1:4], sizes[0] if sizes else 0))
+check(len(sizes) >= 2 and None not in sizes and max(sizes[1:]) * 10 < sizes[0],
+      "anim: frames after the first are bands (%s of %s pixels)" % (sizes[1:4], sizes[0] if sizes else 0))
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -44,13 +44,13 @@ def mlterm_argv(cmd):
 
 # argv, window class, the mode the backend must choose, BGI_TERM_MODE, colour tolerance, env
 TERMINALS = {
-    # the sixel palette is built per frame: within 8/255
-    "xterm": (xterm_argv, "xterm", "sixel", None, 8, {}),
+    # sixel in xterm's fixed 240 colours: the EGA colours within 10/255 (85 shows as 95)
+    "xterm": (xterm_argv, "xterm", "sixel", None, 10, {}),
     # kitty gets the RGB exactly, but draws it as an OpenGL texture (here on
     # llvmpipe, Mesa's software renderer: Xvfb has no GPU), which leaves one
     # pixel column in about 120 at 95% of its colour (a texel edge): 12/255
     "kitty": (kitty_argv, "kitty", "kitty", None, 12, {"LIBGL_ALWAYS_SOFTWARE": "1"}),
-    "mlterm": (mlterm_argv, "mlterm", "sixel", None, 8, {}),
+    "mlterm": (mlterm_argv, "mlterm", "sixel", None, 10, {}),
     "mlterm-iterm": (mlterm_argv, "mlterm", "iterm", "iterm", 0, {}),
 }
 argv_of, CLASS, MODE, FORCE, TOL, TENV = TERMINALS[NAME]

@@ -8,13 +8,14 @@ visible, no mouse reporting) and a command typed afterwards runs.
 usage: tmuxterm.py SCENE     exit 77 when tmux is not installed
 """
 import os
-import re
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+
+import tmuxcells
 
 if not shutil.which("tmux"):
     print("tmux not installed: skipped")
@@ -62,55 +63,10 @@ def wait(pred, timeout=30):
 
 
 def cells():
-    """capture-pane -e as rows of (char, shown fg, shown bg); None is the default colour."""
-    text = tmux("capture-pane", "-e", "-N", "-p", "-t", "s")
-    grid = []
-    for line in text.split("\n"):
-        fg = bg = None
-        rev = False
-        row = []
-        i = 0
-        while i < len(line):
-            m = re.match(r"\033\[([0-9;]*)m", line[i:])
-            if m:
-                ps = [int(x) if x else 0 for x in m.group(1).split(";")]
-                j = 0
-                while j < len(ps):
-                    p = ps[j]
-                    if p == 0:
-                        fg = bg = None
-                        rev = False
-                    elif p == 7:
-                        rev = True
-                    elif p == 27:
-                        rev = False
-                    elif p in (38, 48) and j + 1 < len(ps) and ps[j + 1] == 2:
-                        c = tuple(ps[j + 2:j + 5])
-                        if p == 38:
-                            fg = c
-                        else:
-                            bg = c
-                        j += 4
-                    elif p in (38, 48) and j + 1 < len(ps) and ps[j + 1] == 5:
-                        j += 2
-                    elif p == 39:
-                        fg = None
-                    elif p == 49:
-                        bg = None
-                    j += 1
-                i += m.end()
-                continue
-            ch = line[i]
-            row.append((ch, bg if rev else fg, fg if rev else bg))
-            i += 1
-        grid.append(row)
-    return grid
+    return tmuxcells.parse(tmux("capture-pane", "-e", "-N", "-p", "-t", "s"))
 
 
-def shown(cell):
-    """The colour a uniform cell shows: a space shows its background, a full block its ink."""
-    ch, fg, bg = cell
-    return bg if ch == " " else fg if ch == "\u2588" else ("mixed", ch)
+shown = tmuxcells.shown
 
 
 def start(cols, rows, env=""):
@@ -172,7 +128,9 @@ def reduced_ok(what):
     check(bad == [], "%s: 16 colour bars of 4 cells, each its exact colour (%s wrong, e.g. %s)" %
           (what, None if bad is None else len(bad), (bad or [])[:3]))
     g = cells()
-    check(all(g[r][c] == (" ", None, None) for r in range(24) for c in list(range(8)) + list(range(72, 80))),
+    blank = (" ", None, None)
+    check(all((g[r][c] if r < len(g) and c < len(g[r]) else blank) == blank
+              for r in range(24) for c in list(range(8)) + list(range(72, 80))),
           "%s: nothing beside the picture" % what)
 
 
@@ -200,8 +158,10 @@ try:
     tmux("resize-window", "-t", "s", "-x", "80", "-y", "24")
     reduced_ok("resized to 80x24")
     tmux("resize-window", "-t", "s", "-x", "30", "-y", "12")
-    check(wait(lambda: "30x12 cells; 640x480 needs 40x15" in tmux("capture-pane", "-p", "-t", "s")),
-          "resized to 30x12: the notice")
+    # the notice wrapped at the window's width: its words in order
+    check(wait(lambda: "barebgi: the window is too small: 30x12 cells; 640x480 needs 40x15" in
+               " ".join(tmux("capture-pane", "-p", "-t", "s").split())),
+          "resized to 30x12: the notice, wrapped: %r" % tmux("capture-pane", "-p", "-t", "s"))
     tmux("resize-window", "-t", "s", "-x", "160", "-y", "60")
     picture_ok(0, "back to 160x60")
     tmux("send-keys", "-t", "s", "Up", "F1", "q")

@@ -116,37 +116,21 @@ def black_outside(img, box, step=7):
     return n
 
 
-# Asks the terminal about the modes a program may leave behind (DECRQM):
-# run in the terminal after the program, it writes the answers to a file.
-MODES = r'''
+# Asks the terminal (the query given in hex, then DA1, which every terminal
+# answers last) and writes the answer to a file. Run in the terminal before
+# the program with no query, it waits for the terminal to be ready (kitty,
+# compiling its shaders on llvmpipe under load, may take seconds: a user runs
+# a program in a terminal already open); after the program, it asks about
+# the modes a program may leave behind (DECRQM).
+ASK = r'''
 import os, sys, termios, time, select
+query = bytes.fromhex(sys.argv[1]) + b"\033[c"
 fd = os.open("/dev/tty", os.O_RDWR)
 old = termios.tcgetattr(fd)
 new = termios.tcgetattr(fd)
 new[3] &= ~(termios.ICANON | termios.ECHO)
 termios.tcsetattr(fd, termios.TCSANOW, new)
-os.write(fd, b"\033[?25$p\033[?1003$p\033[?1006$p\033[?1049$p\033[c")
-got = b""
-end = time.time() + 10
-while not got.endswith(b"c") and time.time() < end:
-    if select.select([fd], [], [], 0.5)[0]:
-        got += os.read(fd, 256)
-termios.tcsetattr(fd, termios.TCSANOW, old)
-open(sys.argv[1], "w").write(got.decode("latin1").replace("\033", "ESC"))
-'''
-
-
-# Waits until the terminal answers (DA1): a terminal just started (kitty
-# compiling its shaders on llvmpipe under load) may take seconds, and a
-# program is run by a user in a terminal already open.
-READY = r'''
-import os, termios, time, select
-fd = os.open("/dev/tty", os.O_RDWR)
-old = termios.tcgetattr(fd)
-new = termios.tcgetattr(fd)
-new[3] &= ~(termios.ICANON | termios.ECHO)
-termios.tcsetattr(fd, termios.TCSANOW, new)
-os.write(fd, b"\033[c")
+os.write(fd, query)
 got = b""
 end = time.time() + 60
 while not got.endswith(b"c") and time.time() < end:
@@ -154,7 +138,10 @@ while not got.endswith(b"c") and time.time() < end:
         got += os.read(fd, 256)
 time.sleep(0.3)
 termios.tcsetattr(fd, termios.TCSAFLUSH, old)
+if len(sys.argv) > 2:
+    open(sys.argv[2], "w").write(got.decode("latin1").replace("\033", "ESC"))
 '''
+MODES_QUERY = b"\033[?25$p\033[?1003$p\033[?1006$p\033[?1049$p".hex()
 
 
 class X:
@@ -187,10 +174,8 @@ class X:
         for k in ("BGI_BACKEND", "BGI_TERM_MODE", "COLORTERM", "TMUX", "BGI_INPUT", "BGI_SNAPSHOT",
                   "BGI_SIZE", "KITTY_WINDOW_ID", "TERM_PROGRAM", "VTE_VERSION", "WT_SESSION"):
             self.env.pop(k, None)
-        with open(os.path.join(self.tmp, "modes.py"), "w") as f:
-            f.write(MODES)
-        with open(os.path.join(self.tmp, "ready.py"), "w") as f:
-            f.write(READY)
+        with open(os.path.join(self.tmp, "ask.py"), "w") as f:
+            f.write(ASK)
 
     def close(self):
         for q in self.procs[::-1]:
@@ -222,8 +207,8 @@ class X:
         Returns (cmd, err path, modes path)."""
         err = os.path.join(self.tmp, tag + ".err")
         modes = os.path.join(self.tmp, tag + ".modes")
-        cmd = ("python3 %s/ready.py; BGI_BACKEND=term %s %s 2>%s; python3 %s/modes.py %s; "
-               "PS1='$ ' exec sh" % (self.tmp, env, program, err, self.tmp, modes))
+        cmd = ("python3 %s/ask.py ''; BGI_BACKEND=term %s %s 2>%s; python3 %s/ask.py %s %s; "
+               "PS1='$ ' exec sh" % (self.tmp, env, program, err, self.tmp, MODES_QUERY, modes))
         return cmd, err, modes
 
     def window(self, cls, timeout=30):

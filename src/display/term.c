@@ -39,6 +39,7 @@ extern char **environ;
 
 #define QUERY_TIMEOUT_MS 400
 #define SUB 8 /* chafa's symbol cell, in pixels each way */
+#define SMALL_AREA 16384 /* pixels chafa encodes on one thread (see encode_cells) */
 
 typedef struct term {
     int fd;
@@ -337,6 +338,14 @@ static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb)
     ChafaCanvas *c = new_canvas(t, nc, c_h, c_cell_h);
     if (!c)
         return;
+    /* chafa spreads an image over a thread per core; for a small damaged
+     * area (an animation's moving square) starting them costs more CPU than
+     * the work (0.70 against 0.25 ms for 32x32 in bench-term), so one */
+    int threads = chafa_get_n_threads();
+    long long area = L->mode == BGI_TERM_SYMBOLS ? (long long)nc * nr * SUB * SUB
+                                                 : (long long)nc * L->cell_w * c_h * c_cell_h;
+    if (area < SMALL_AREA)
+        chafa_set_n_threads(1);
     if (L->mode == BGI_TERM_SYMBOLS) {
         downscale(t, ra * SUB, (rb + 1) * SUB, ca * SUB, (cb + 1) * SUB);
         const uint8_t *px = t->sub + ((size_t)ra * SUB * (size_t)L->sub_w + (size_t)ca * SUB) * 3;
@@ -367,6 +376,8 @@ static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb)
         g_string_free(s, TRUE);
     }
     chafa_canvas_unref(c);
+    if (area < SMALL_AREA)
+        chafa_set_n_threads(threads);
 }
 
 /* ---- the terminal's modes ---- */

@@ -1,8 +1,10 @@
 /*
  * bench-term.c - the terminal backend's present, measured (never asserted):
  * a fixed 640x480 16-colour scene sent whole in sixel, kitty and symbols
- * mode (frames/s, bytes/frame), an animation frame whose damage is one
- * 32x32 square, and libchafa's own `chafa` command on the same frame. The
+ * mode (frames/s, CPU per frame also as a percentage of memcpy of the RGB
+ * bytes it covers, bytes/frame), animation frames whose damage is one 32x32
+ * square or a band of 32 rows, sixel on one chafa thread, the conversion
+ * before chafa, and libchafa's own `chafa` command on the same frame. The
  * backend opens a pseudo-terminal of 120x45 cells of 6x13 pixels (160x60
  * for symbols), then writes into a pipe that a thread drains and counts.
  *

@@ -69,7 +69,8 @@ mapfile = files('src/barebgi.sym')
 # symbols, so a shared-only build makes an uninstalled static copy from the
 # shared library's own objects (nothing compiled twice). A static-only build
 # has no libbarebgi_shared (a disabler): the tests that need the .so (its
-# exported symbols, programs built with bgicc against it) are left out.
+# exported symbols, bgicc's and bgilab check's tests) are left out; the
+# others use whichever library is installed (libbarebgi).
 lib_common = {
   'link_whole' : raster_cell_libs,
   'include_directories' : [config_inc, public_inc],

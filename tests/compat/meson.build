@@ -93,7 +93,7 @@ foreach c : compat_cases
     args : [bgicc_tree, ppmcheck.full_path(), compat_golden, compat_work, c[0], src,
             c[1], c[2], c[3].to_string(), c[4]],
     env : compat_env,
-    depends : [libbarebgi_shared, ppmcheck],
+    depends : [libbarebgi, ppmcheck],
     suite : 'compat', timeout : 180)
 endforeach
 

@@ -185,6 +185,6 @@ foreach c : cases
            + (c[5] != '' ? [c[5]] : []) + ['--'] + c[6],
     # A sanitizer build's library needs the program built with the same runtime.
     env : get_option('b_sanitize') != 'none' ? ['BAREBGI_SANITIZE_CFLAGS=-fsanitize=' + get_option('b_sanitize')] : [],
-    depends : [libbarebgi_shared, ppmcheck],
+    depends : [libbarebgi, ppmcheck],
     suite : 'examples', timeout : 120)
 endforeach

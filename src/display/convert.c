@@ -130,6 +130,8 @@ int bgi_converter_init(bgi_converter *cv, const bgi_surface *dst, int lw, int lh
         bgi_converter_free(cv);
         return -ENOMEM;
     }
+    for (int i = 0; !cv->row32; i++) /* the baseline, last, is always there */
+        bgi_converter_use_isa(cv, i);
     return 0;
 }
 
@@ -304,85 +306,6 @@ planes_gather(void *v, size_t bpp, const bgi_v16 *restrict planes, bgi_v16 ix)
 #endif
 }
 
-/* x86-64: an AVX2 and an SSSE3 build beside the baseline (SSE2 has no byte
- * shuffle), chosen once at load time; -DBGI_PORTABLE builds the baseline
- * alone, which is what ARM and the portable test run. */
-#if defined(__x86_64__) && !defined(BGI_PORTABLE) && defined(__GNUC__) && !defined(__clang__)
-#define ROW32_CLONES __attribute__((target_clones("avx2", "ssse3", "default")))
-#else
-#define ROW32_CLONES
-#endif
-
-/* Each of the G pixels of v (bpp 4 or 2) s = 2 or 3 times into out, by
- * whole-vector shuffles with constant masks (pshufd/pshufb on x86, zip and
- * tbl on ARM): the store loop did one pixel at a time. */
-typedef uint32_t bgi_v4u __attribute__((vector_size(16)));
-static inline __attribute__((always_inline)) void repeat_pixels(void *restrict out,
-                                                                const void *restrict v,
-                                                                size_t bpp, int s)
-{
-    const uint8_t *in = v;
-    uint8_t *o = out;
-#if defined(__clang__)
-    for (int k = 0; k < G; k++) /* no __builtin_shuffle in clang: per pixel */
-        for (int j = 0; j < s; j++)
-            memcpy(o + ((size_t)k * (size_t)s + (size_t)j) * bpp, in + (size_t)k * bpp, bpp);
-#else
-    if (bpp == 4) {
-        const bgi_v4u m2[2] = { { 0, 0, 1, 1 }, { 2, 2, 3, 3 } };
-        const bgi_v4u m3[3] = { { 0, 0, 0, 1 }, { 1, 1, 2, 2 }, { 2, 3, 3, 3 } };
-        for (int k = 0; k < G / 4; k++, in += 16) {
-            bgi_v4u x, d[3];
-            memcpy(&x, in, 16);
-            for (int j = 0; j < s; j++)
-                d[j] = __builtin_shuffle(x, s == 2 ? m2[j] : m3[j]);
-            memcpy(o, d, 16 * (size_t)s);
-            o += 16 * s;
-        }
-    } else {
-        const bgi_v8h m2[2] = { { 0, 0, 1, 1, 2, 2, 3, 3 }, { 4, 4, 5, 5, 6, 6, 7, 7 } };
-        const bgi_v8h m3[3] = { { 0, 0, 0, 1, 1, 1, 2, 2 }, { 2, 3, 3, 3, 4, 4, 4, 5 },
-                                { 5, 5, 6, 6, 6, 7, 7, 7 } };
-        for (int k = 0; k < G / 8; k++, in += 16) {
-            bgi_v8h x, d[3];
-            memcpy(&x, in, 16);
-            for (int j = 0; j < s; j++)
-                d[j] = __builtin_shuffle(x, s == 2 ? m2[j] : m3[j]);
-            memcpy(o, d, 16 * (size_t)s);
-            o += 16 * s;
-        }
-    }
-#endif
-}
-
-/* What every cell of a row has in common: the OR and the AND of all of
- * them, eight lanes at a time (as vectors: arrays were not kept in
- * registers), folded once at the end. */
-typedef uint32_t bgi_v8u __attribute__((vector_size(32)));
-static inline __attribute__((always_inline)) void row_any_all(const uint32_t *restrict in, int n,
-                                                              uint32_t *any, uint32_t *all)
-{
-    bgi_v8u o = { 0 }, a = ~o;
-    int i = 0;
-    for (; i + 8 <= n; i += 8) {
-        bgi_v8u x;
-        memcpy(&x, in + i, sizeof x);
-        o |= x;
-        a &= x;
-    }
-    uint32_t ro = 0, ra = ~0u;
-    for (int k = 0; k < 8; k++) {
-        ro |= o[k];
-        ra &= a[k];
-    }
-    for (; i < n; i++) {
-        ro |= in[i];
-        ra &= in[i];
-    }
-    *any = ro;
-    *all = ra;
-}
-
 enum { KIND_RGB, KIND_SMALL, KIND_MIXED };
 static inline int cells_kind(uint32_t any, uint32_t all)
 {
@@ -391,120 +314,95 @@ static inline int cells_kind(uint32_t any, uint32_t all)
     return any & ~15u ? KIND_MIXED : KIND_SMALL;
 }
 
-/* Sixteen true-colour cells packed as PACK does, in 32-bit lanes and
- * narrowed once at the end: written per cell, GCC narrowed each of the
- * three fields of RGB565 to 16 bits on its own (three packs instead of one). */
-typedef uint32_t bgi_v16u __attribute__((vector_size(64)));
-typedef uint16_t bgi_v16h __attribute__((vector_size(32)));
-/* macros, not functions: a 64-byte vector has no baseline ABI to pass in */
+/* The true-colour packs on vectors (of any lane count) */
 #define vpack_id(x) ((x) & 0xffffff)
 #define vswap_rb(x) ((((x) & 0xff) << 16) | ((x) & 0xff00) | (((x) >> 16) & 0xff))
 #define vpack_565(x) ((((x) >> 8) & 0xf800) | (((x) >> 5) & 0x07e0) | (((x) >> 3) & 0x001f))
 #define vpack_bgr565(x) vpack_565(vswap_rb(x))
-#define pack_group(v, c, PACK)                                                               \
-    do {                                                                                     \
-        bgi_v16u x_;                                                                         \
-        memcpy(&x_, (c), sizeof x_);                                                         \
-        x_ = v##PACK(x_);                                                                    \
-        if (sizeof *(v) == 4) {                                                              \
-            memcpy((v), &x_, sizeof x_);                                                     \
-        } else {                                                                             \
-            bgi_v16h h_ = __builtin_convertvector(x_, bgi_v16h);                             \
-            memcpy((v), &h_, sizeof h_);                                                     \
-        }                                                                                    \
-    } while (0)
 
-/* Sixteen cells of a known kind into v. */
-#define DEFINE_GROUP32(NAME, T, PACK)                                                        \
-    static inline __attribute__((always_inline)) void NAME##_group(                        \
-        T *restrict v, const uint32_t *restrict c, int kind, const uint32_t *restrict dlut,  \
-        const bgi_v16 *restrict planes)                                                      \
-    {                                                                                        \
-        if (kind == KIND_RGB) {                                                              \
-            pack_group(v, c, PACK);                                                          \
-        } else if (kind == KIND_SMALL) {                                                     \
-            bgi_v16 ix;                                                                      \
-            for (int k = 0; k < G; k++)                                                      \
-                ix[k] = (uint8_t)c[k];                                                       \
-            planes_gather(v, sizeof(T), planes, ix);                                         \
-        } else {                                                                             \
-            for (int k = 0; k < G; k++)                                                      \
-                v[k] = (T)CELL32(c[k], PACK);                                                \
-        }                                                                                    \
-    }
+/* A row of n 32-bit cells onto s device rows from out (pitch apart), each
+ * cell s x s pixels. */
+typedef void row32_fn(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in, int n,
+                      int s, const uint32_t *restrict dlut, const bgi_v16 *restrict planes);
+struct bgi_row32_set {
+    const char *isa;
+    row32_fn *xrgb, *xbgr, *rgb565, *bgr565;
+};
+typedef struct bgi_row32_set row32_set;
 
 /*
- * A row: one pass finds what all its cells have in common (a row of a
- * true-colour picture, or of indices below 16 beside a COLOR() elsewhere on
- * the page), and the row goes group by group with that kind fixed, so the
- * loop has no branch; a row of mixed kinds decides per group of 16.
+ * One instance of convert_row32.h per instruction set, picked once per
+ * converter: on x86-64 (GCC) AVX2 with 32-byte vectors, SSSE3 (the byte
+ * shuffle of the small-index lookup) and the baseline; elsewhere, and with
+ * -DBGI_PORTABLE, the baseline alone (16-byte vectors: SSE2, NEON), which
+ * is what aarch64 runs and test-convert-portable tests.
  */
-#define DEFINE_ROW32(NAME, T, PACK)                                                          \
-    DEFINE_GROUP32(NAME, T, PACK)                                                            \
-    static inline __attribute__((always_inline)) void NAME##_run(                          \
-        T *restrict out, const uint32_t *restrict in, int n, const int s, const int kind,    \
-        const uint32_t *restrict dlut, const bgi_v16 *restrict planes)                       \
-    {                                                                                        \
-        int i = 0;                                                                           \
-        for (; i + G <= n; i += G, out += G * s) {                                           \
-            const uint32_t *c = in + i;                                                      \
-            int gk = kind;                                                                   \
-            if (kind == KIND_MIXED) {                                                        \
-                uint32_t any = 0, all = ~0u;                                                 \
-                for (int k = 0; k < G; k++) {                                                \
-                    any |= c[k];                                                             \
-                    all &= c[k];                                                             \
-                }                                                                            \
-                gk = cells_kind(any, all);                                                   \
-            }                                                                                \
-            if (s == 1) {                                                                    \
-                NAME##_group(out, c, gk, dlut, planes);                                      \
-            } else {                                                                         \
-                T v[G];                                                                      \
-                NAME##_group(v, c, gk, dlut, planes);                                        \
-                if (s == 2 || s == 3)                                                        \
-                    repeat_pixels(out, v, sizeof(T), s);                                     \
-                else                                                                         \
-                    for (int k = 0; k < G; k++)                                              \
-                        for (int j = 0; j < s; j++)                                          \
-                            out[k * s + j] = v[k];                                           \
-            }                                                                                \
-        }                                                                                    \
-        for (; i < n; i++, out += s) {                                                       \
-            T v = (T)CELL32(in[i], PACK);                                                    \
-            for (int j = 0; j < s; j++)                                                      \
-                out[j] = v;                                                                  \
-        }                                                                                    \
-    }                                                                                        \
-    static inline __attribute__((always_inline)) void NAME##_s(                            \
-        T *restrict out, const uint32_t *restrict in, int n, const int s,                    \
-        const uint32_t *restrict dlut, const bgi_v16 *restrict planes)                       \
-    {                                                                                        \
-        uint32_t any, all;                                                                   \
-        row_any_all(in, n, &any, &all);                                                      \
-        switch (cells_kind(any, all)) {                                                      \
-        case KIND_RGB: NAME##_run(out, in, n, s, KIND_RGB, dlut, planes); break;             \
-        case KIND_SMALL: NAME##_run(out, in, n, s, KIND_SMALL, dlut, planes); break;         \
-        default: NAME##_run(out, in, n, s, KIND_MIXED, dlut, planes); break;                 \
-        }                                                                                    \
-    }                                                                                        \
-    ROW32_CLONES static void NAME(uint8_t *restrict out, const uint32_t *restrict in, int n, \
-                                  int s, const uint32_t *restrict dlut,                      \
-                                  const bgi_v16 *restrict planes)                            \
-    {                                                                                        \
-        T *o = (T *)(void *)out;                                                             \
-        switch (s) {                                                                         \
-        case 1: NAME##_s(o, in, n, 1, dlut, planes); break;                                  \
-        case 2: NAME##_s(o, in, n, 2, dlut, planes); break;                                  \
-        case 3: NAME##_s(o, in, n, 3, dlut, planes); break;                                  \
-        default: NAME##_s(o, in, n, s, dlut, planes); break;                                 \
-        }                                                                                    \
-    }
+#if defined(__x86_64__) && !defined(BGI_PORTABLE) && defined(__GNUC__) && !defined(__clang__)
+#define BGI_ROW32_X86 1
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#include <immintrin.h>
+#define R32_MADD565 1
+#define R32_ISA _avx2
+#define R32_NAME "avx2"
+#define R32_VB 32
+#include "convert_row32.h"
+#undef R32_MADD565
+#undef R32_ISA
+#undef R32_NAME
+#undef R32_VB
+#pragma GCC pop_options
+#pragma GCC push_options
+#pragma GCC target("ssse3")
+#define R32_ISA _ssse3
+#define R32_NAME "ssse3"
+#define R32_VB 16
+#include "convert_row32.h"
+#undef R32_ISA
+#undef R32_NAME
+#undef R32_VB
+#pragma GCC pop_options
+#endif
+#define R32_ISA _base
+#define R32_NAME "baseline"
+#define R32_VB 16
+#include "convert_row32.h"
+#undef R32_ISA
+#undef R32_NAME
+#undef R32_VB
 
-DEFINE_ROW32(row_xrgb, uint32_t, pack_id)
-DEFINE_ROW32(row_xbgr, uint32_t, swap_rb)
-DEFINE_ROW32(row_rgb565, uint16_t, pack_565)
-DEFINE_ROW32(row_bgr565, uint16_t, pack_bgr565)
+/* Best first. */
+static const row32_set *const row32_sets[] = {
+#ifdef BGI_ROW32_X86
+    &row32_set_avx2,
+    &row32_set_ssse3,
+#endif
+    &row32_set_base,
+};
+enum { ROW32_SETS = sizeof row32_sets / sizeof row32_sets[0] };
+
+static bool row32_supported(const row32_set *set)
+{
+#ifdef BGI_ROW32_X86
+    __builtin_cpu_init();
+    if (set == &row32_set_avx2)
+        return __builtin_cpu_supports("avx2");
+    if (set == &row32_set_ssse3)
+        return __builtin_cpu_supports("ssse3");
+#endif
+    return set == &row32_set_base;
+}
+
+int bgi_convert_isa_count(void) { return ROW32_SETS; }
+
+const char *bgi_converter_use_isa(bgi_converter *cv, int i)
+{
+    if (i < 0 || i >= ROW32_SETS || !row32_supported(row32_sets[i]))
+        return NULL;
+    cv->row32 = row32_sets[i];
+    return row32_sets[i]->isa;
+}
+
 /* byte cells above PAIR_MAX_SCALE (up to it, row8_pairs below): the device
  * format is all in dlut already */
 DEFINE_ROW(row8_32, uint32_t, uint8_t, CELL8, pack_id)
@@ -615,6 +513,12 @@ static void refresh_pairs(bgi_converter *cv)
 
 static void refresh_dlut(bgi_converter *cv, const uint32_t *lut)
 {
+    /* Unchanged palettes (every present but those after setpalette) cost a
+     * compare: packing 256 colours took as long as presenting 10 rows. */
+    if (cv->dlut_ok && !memcmp(cv->dlut_from, lut, sizeof cv->dlut_from))
+        return;
+    memcpy(cv->dlut_from, lut, sizeof cv->dlut_from);
+    cv->dlut_ok = true;
     for (int i = 0; i < 256; i++)
         cv->dlut[i] = bgi_pixfmt_pack(cv->dst.fmt, lut[i]);
     for (int j = 0; j < 4; j++)
@@ -645,10 +549,26 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
             refresh_pairs(cv);
     }
     const bgi_v16 *planes = (const bgi_v16 *)(const void *)cv->planes;
-    /* in place only where every row start is aligned for its pixel type
-     * (real framebuffers are; a test's odd pitch is not) */
-    const bool direct = s == 1 && bpp != 3 && (uintptr_t)dst % bpp == 0 && cv->dst.pitch % bpp == 0;
+    row32_fn *row32 = NULL; /* 32-bit cells to 32- or 16-bit pixels, in place */
+    if (page->wide) {
+        switch (f) {
+        case BGI_PIX_XRGB8888: row32 = cv->row32->xrgb; break;
+        case BGI_PIX_XBGR8888: row32 = cv->row32->xbgr; break;
+        case BGI_PIX_RGB565: row32 = cv->row32->rgb565; break;
+        case BGI_PIX_BGR565: row32 = cv->row32->bgr565; break;
+        default: break;
+        }
+    }
     for (int y = r.y0; y <= r.y1; y++) {
+        if (row32) {
+            /* Written where it goes, each of the s rows in the same
+             * whole-vector stores, in order, that memcpy would make
+             * (write-only still): the row buffer cost a second pass over
+             * the same bytes. */
+            row32(dst, cv->dst.pitch, bgi_canvas_row32(page, y) + r.x0, n, s, cv->dlut, planes);
+            dst += (size_t)s * cv->dst.pitch;
+            continue;
+        }
         if (fast) {
             fast(cv->row, bgi_canvas_row8(page, y) + r.x0, n, cv->dlut, cv->pairs);
         } else if (!page->wide) {
@@ -661,23 +581,10 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
             }
         } else {
             const bgi_cell *in = bgi_canvas_row32(page, y) + r.x0;
-            /* At scale 1 a 32- or 16-bit row is written where it goes, in
-             * the same whole-vector stores, in order, that memcpy would
-             * make (write-only still); the row buffer would cost a second
-             * pass over the same bytes. */
-            uint8_t *out = direct ? dst : cv->row;
             switch (f) {
-            case BGI_PIX_XRGB8888: row_xrgb(out, in, n, s, cv->dlut, planes); break;
-            case BGI_PIX_XBGR8888: row_xbgr(out, in, n, s, cv->dlut, planes); break;
             case BGI_PIX_RGB888: row_rgb888(cv->row, in, n, s, cv->dlut); break;
             case BGI_PIX_BGR888: row_bgr888(cv->row, in, n, s, cv->dlut); break;
-            case BGI_PIX_RGB565: row_rgb565(out, in, n, s, cv->dlut, planes); break;
-            case BGI_PIX_BGR565: row_bgr565(out, in, n, s, cv->dlut, planes); break;
             default: return;
-            }
-            if (direct) {
-                dst += cv->dst.pitch;
-                continue;
             }
         }
         for (int k = 0; k < s; k++) {

@@ -52,7 +52,9 @@ typedef struct bgi_converter {
     int scale;        /* device pixels per logical pixel, >= 1 */
     int ox, oy;       /* device position of logical (0,0); negative when cropped */
     uint8_t *row;     /* one converted device row, system memory */
-    uint32_t dlut[256]; /* lut in device values, refreshed each present */
+    uint32_t dlut[256]; /* lut in device values, refreshed when lut changes */
+    uint32_t dlut_from[256]; /* the lut dlut was made from */
+    bool dlut_ok;
     /* Byte pages of 16-colour modes: two cells < 16 make an 8-bit key into
      * 256 ready pixel pairs (already scaled), one lookup per two cells.
      * NULL for scales above 4 (those rows are mostly memcpy anyway). Built
@@ -63,6 +65,8 @@ typedef struct bgi_converter {
     /* Pages of 32-bit cells: byte j of dlut[i] for i < 16, as 16-byte
      * vectors, to look up sixteen indices with one shuffle per byte. */
     _Alignas(16) uint8_t planes[4][16];
+    /* The row converters of 32-bit cells for this CPU's instruction set. */
+    const struct bgi_row32_set *row32;
 } bgi_converter;
 
 /* The largest integer scale showing lw x lh on dw x dh (at least 1). */
@@ -73,6 +77,11 @@ int bgi_fit_scale(int lw, int lh, int dw, int dh);
  * -ENOMEM. */
 int bgi_converter_init(bgi_converter *cv, const bgi_surface *dst, int lw, int lh, int scale);
 void bgi_converter_free(bgi_converter *cv);
+/* The instruction sets the 32-bit-cell rows are built for (best first;
+ * init picks the best this CPU has), and a choice of one for tests: its
+ * name, or NULL when i is out of range or the CPU lacks it. */
+int bgi_convert_isa_count(void);
+const char *bgi_converter_use_isa(bgi_converter *cv, int i);
 /* Fills everything outside the picture with black (call once per buffer). */
 void bgi_convert_borders(const bgi_converter *cv);
 /* Fills the whole destination with black (once, when a buffer is new). */

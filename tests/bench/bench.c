@@ -241,7 +241,14 @@ static void circle_offsets(long n)
 /* Presents of the page at scale sc onto a 640*sc x 480*sc surface: the
  * whole page, or (rows 32) a band of 32 damaged rows in the middle, as an
  * animation loop presents. The limit is memcpy of the destination bytes
- * the present writes, timed in turn with it. */
+ * the present writes, timed in turn with it, as like the present as a copy
+ * can be: from a source of its own (the page, for the present), always the
+ * same way (the page is only read, the destination only written), both
+ * buffers as warm as the loop leaves them. The source starts half a page
+ * off the destination's place within a 4 KiB page: with both at the same
+ * offset (two equal malloc()s) glibc's memcpy takes its `rep movsb` path,
+ * which on this AMD machine runs a 40 KB band at a tenth of its usual
+ * speed, and the presents looked 5x faster than memcpy. */
 static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
 {
     uint32_t lut[256];
@@ -254,9 +261,10 @@ static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
     s.pitch = (size_t)s.w * (size_t)bgi_pixfmt_bytes(fmt);
     size_t bytes = s.pitch * (size_t)s.h;
     s.base = malloc(bytes);
-    uint8_t *other = malloc(bytes);
+    uint8_t *src_block = malloc(bytes + 4096);
+    uint8_t *src = src_block + ((uintptr_t)s.base + 2048 - (uintptr_t)src_block) % 4096;
     memset(s.base, 1, bytes);
-    memset(other, 2, bytes);
+    memset(src, 2, bytes);
     bgi_converter cv;
     bgi_converter_init(&cv, &s, 640, 480, sc);
     int y0 = (480 - rows) / 2;
@@ -269,8 +277,10 @@ static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
     double best_copy = 0, best_conv = 0;
     for (int rep = 0; rep < 15; rep++) {
         double t = now();
-        for (long i = 0; i < n; i++)
-            memcpy((i & 1 ? other : s.base) + off, (i & 1 ? s.base : other) + off, len);
+        for (long i = 0; i < n; i++) {
+            memcpy(s.base + off, src + off, len);
+            __asm__ volatile("" : : "r"(s.base) : "memory"); /* each copy is made */
+        }
         double r = n / (now() - t);
         best_copy = r > best_copy ? r : best_copy;
         t = now();
@@ -287,7 +297,7 @@ static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
     report(label, best_conv, sum, best_copy, "memcpy");
     bgi_converter_free(&cv);
     free(s.base);
-    free(other);
+    free(src_block);
 }
 
 /* Every present figure of one page: both formats, scales 1..3 (2 is what

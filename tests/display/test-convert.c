@@ -11,6 +11,7 @@
  * convert.c compiled -DBGI_PORTABLE (the baseline loops ARM runs).
  */
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -145,6 +146,10 @@ static void fill_wide_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
  * so that what is checked is a repaint by the same converter after a
  * palette change.
  */
+/* The instruction set of the 32-bit-cell rows under test (an index for
+ * bgi_converter_use_isa): every one this CPU has is tested in turn. */
+static int isa;
+
 static void run_page_case(enum page_kind kind, bgi_pixfmt f, int lw, int lh, int dw, int dh,
                           int pad, int scale, bgi_rect r, bool borders, const uint32_t *lut,
                           const uint32_t *before)
@@ -170,6 +175,7 @@ static void run_page_case(enum page_kind kind, bgi_pixfmt f, int lw, int lh, int
     CHECK(rc == 0, "init %d", rc);
     if (rc)
         goto out;
+    CHECK(bgi_converter_use_isa(&cv, isa) != NULL, "instruction set %d", isa);
     int sc = cv.scale;
     if (borders)
         bgi_convert_borders(&cv);
@@ -336,8 +342,26 @@ int main(void)
     test_bitfields();
     test_fit();
     test_geometry();
-    test_exhaustive(lut);
     test_byte_pages(lut, lut2);
-    test_wide_kinds(lut, lut2);
+    /* the cell-by-cell cases and the 32-bit pages, once per instruction set
+     * of the row converters (byte pages do not use them) */
+    int tested = 0;
+    for (isa = 0; isa < bgi_convert_isa_count(); isa++) {
+        bgi_surface s = { (uint8_t[4]){ 0 }, 4, 1, 1, BGI_PIX_XRGB8888 };
+        bgi_converter cv;
+        CHECK(bgi_converter_init(&cv, &s, 1, 1, 1) == 0, "init");
+        const char *name = bgi_converter_use_isa(&cv, isa);
+        bgi_converter_free(&cv);
+        if (!name) {
+            printf("instruction set %d: not on this CPU, not tested\n", isa);
+            continue;
+        }
+        printf("instruction set %d: %s\n", isa, name);
+        test_exhaustive(lut);
+        test_wide_kinds(lut, lut2);
+        tested++;
+    }
+    CHECK(tested > 0 && !bgi_converter_use_isa(&(bgi_converter){ 0 }, isa),
+          "the baseline is always there, past the last there is none");
     return check_result("test-convert");
 }

@@ -83,7 +83,8 @@ static void run(bgi_pixfmt f, int scale, const uint32_t *lut)
     CHECK(memcmp(bgi_canvas_row_bytes(&copy, 0), bgi_canvas_row_bytes(&page, 0), cells) == 0, "page cells written by the overlay");
 
     /* a move, nothing drawn: only the two cursor rectangles are converted */
-    memset(cv.dlut, 0, sizeof cv.dlut);
+    memset(cv.dlut, 0, sizeof cv.dlut); /* stale device colours, marked so: rebuilt from lut */
+    cv.dlut_ok = false;
     bgi_rect t = bgi_convert_with_cursor(&cv, &page, lut, bgi_rect_empty(), &cur, true, 20, 10);
     compare(&cv, &page, lut, true, 20, 10, "after a move");
     CHECK(contains(t, bgi_cursor_rect(5, 4)) && contains(t, bgi_cursor_rect(20, 10)) &&

@@ -46,11 +46,15 @@ static void mouse(union REGS *r)
     case 2:
         bgi_input_mouse_show(in, false);
         break;
-    case 3:
-        r->x.bx = (unsigned short)bgi_input_mouse_buttons(in);
-        r->x.cx = (unsigned short)bgi_input_mousex(in);
-        r->x.dx = (unsigned short)bgi_input_mousey(in);
+    case 3: {
+        unsigned b;
+        int x, y;
+        bgi_input_mouse_state(in, &b, &x, &y);
+        r->x.bx = (unsigned short)b;
+        r->x.cx = (unsigned short)x;
+        r->x.dx = (unsigned short)y;
         break;
+    }
     case 4:
         bgi_input_mouse_warp(in, (short)r->x.cx, (short)r->x.dx);
         break;

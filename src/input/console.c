@@ -110,6 +110,20 @@ static bgi_mouse *mouse_of(bgi_input *in)
     return p ? &p->mouse : NULL;
 }
 
+/* A query of the mouse state: a BGI_INPUT script's next step may come. */
+static void look(bgi_input *in, unsigned what)
+{
+    for (int i = 0; i < in->nsrc; i++)
+        if (in->src[i].ops == &bgi_source_script)
+            bgi_script_source_look(&in->src[i], &in->q, what);
+}
+
+static unsigned kind_look(int kind, unsigned base)
+{
+    unsigned k = (unsigned)(kind - 0x200); /* WM_MOUSEMOVE .. WM_MBUTTONDBLCLK */
+    return base + (k < BGI_MOUSE_KINDS ? k : 0);
+}
+
 void bgi_input_set_screen(bgi_input *in, int w, int h)
 {
     bgi_mouse *m = mouse_of(in);
@@ -119,24 +133,28 @@ void bgi_input_set_screen(bgi_input *in, int w, int h)
 
 int bgi_input_mousex(bgi_input *in)
 {
+    look(in, BGI_LOOK_X);
     bgi_mouse *m = mouse_of(in);
     return m ? bgi_mouse_getx(m) : 0;
 }
 
 int bgi_input_mousey(bgi_input *in)
 {
+    look(in, BGI_LOOK_Y);
     bgi_mouse *m = mouse_of(in);
     return m ? bgi_mouse_gety(m) : 0;
 }
 
 bool bgi_input_ismouseclick(bgi_input *in, int kind)
 {
+    look(in, kind_look(kind, BGI_LOOK_ISCLICK));
     bgi_mouse *m = mouse_of(in);
     return m && bgi_mouse_isclick(m, kind);
 }
 
 void bgi_input_getmouseclick(bgi_input *in, int kind, int *x, int *y)
 {
+    look(in, kind_look(kind, BGI_LOOK_GETCLICK));
     bgi_mouse *m = mouse_of(in);
     if (m) {
         bgi_mouse_getclick(m, kind, x, y);
@@ -173,15 +191,25 @@ bool bgi_input_mouse_present(bgi_input *in)
     return r;
 }
 
-unsigned bgi_input_mouse_buttons(bgi_input *in)
+void bgi_input_mouse_state(bgi_input *in, unsigned *buttons, int *x, int *y)
 {
+    look(in, BGI_LOOK_STATE);
     bgi_mouse *m = mouse_of(in);
-    if (!m)
-        return 0;
-    pthread_mutex_lock(&m->lock);
-    unsigned r = m->buttons;
-    pthread_mutex_unlock(&m->lock);
-    return r;
+    unsigned b = 0;
+    int mx = 0, my = 0;
+    if (m) {
+        pthread_mutex_lock(&m->lock);
+        b = m->buttons;
+        pthread_mutex_unlock(&m->lock);
+        mx = bgi_mouse_getx(m);
+        my = bgi_mouse_gety(m);
+    }
+    if (buttons)
+        *buttons = b;
+    if (x)
+        *x = mx;
+    if (y)
+        *y = my;
 }
 
 void bgi_input_mouse_reset(bgi_input *in)

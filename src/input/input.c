@@ -59,7 +59,12 @@ void bgi_input_open(bgi_input *in, bool console)
     in->console = console;
     /* quiet: an unset BGI_INPUT is the normal case, and a malformed one
      * never gets here (bgi_require_good_script ended the program) */
-    bgi_input_add_source(in, &bgi_source_script, true);
+    if (bgi_input_add_source(in, &bgi_source_script, true) == 0 &&
+        bgi_script_source_has_mouse(&in->src[in->nsrc - 1])) {
+        bgi_input_priv *p = bgi_input_priv_of(in);
+        if (p)
+            bgi_script_source_attach(&in->src[in->nsrc - 1], &p->mouse);
+    }
     if (console)
         bgi_input_open_console(in);
     else

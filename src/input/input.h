@@ -58,7 +58,9 @@ typedef struct bgi_input_source {
 /* Parses a BGI_INPUT script into q: characters, \r \n \e \t \\ \{ escapes, and
  * {up} {down} {left} {right} {home} {end} {pgup} {pgdn} {ins} {del} {f1}..{f12}
  * {bs} {tab} {enter} {esc} {space}. Returns 0, -EINVAL for an unknown
- * escape or {name} or a { without } (nothing is queued then), or -ENOSPC. */
+ * escape or {name} or a { without } (nothing is queued then), -ENOTSUP
+ * for a script with mouse events (only the scripted source of BGI_INPUT
+ * paces them), or -ENOSPC. */
 int bgi_input_parse_script(const char *script, bgi_keyq *q);
 /* Checks the script in BGI_INPUT: 0 if unset, empty or well-formed;
  * -EINVAL with what is wrong and at which character in why. */
@@ -147,8 +149,9 @@ void bgi_input_registermousehandler(bgi_input *in, int kind, void (*handler)(int
 /* ---- for the BGI room: the DOS mouse driver (dos.h int86, INT 33h) ---- */
 /* True when a pointer device is open. */
 bool bgi_input_mouse_present(bgi_input *in);
-/* Buttons held: bit 0 left, 1 right, 2 middle. */
-unsigned bgi_input_mouse_buttons(bgi_input *in);
+/* Function 3: the buttons held (bit 0 left, 1 right, 2 middle) and the
+ * position, read together (one look for a BGI_INPUT script's steps). */
+void bgi_input_mouse_state(bgi_input *in, unsigned *buttons, int *x, int *y);
 /* Function 0: limits to the whole screen, pointer to its centre, cursor hidden. */
 void bgi_input_mouse_reset(bgi_input *in);
 /* Functions 1 and 2: the cursor shown or hidden. */

@@ -36,16 +36,43 @@ uint64_t bgi_input_now_ms(void);
 /* Free slots of q (an extended key needs two). */
 unsigned bgi_keyq_room(const bgi_keyq *q);
 
-/* Parses a BGI_INPUT script, calling emit(ctx, byte) for each getch() byte
- * in order (emit may be NULL to only validate). Returns the number of bytes,
- * or -EINVAL (nothing emitted past the error is meaningful) with what is
- * wrong and where in why (NULL: not wanted). */
-int bgi_script_parse(const char *script, void (*emit)(void *ctx, unsigned char b), void *ctx,
-                     char *why, size_t whylen);
+/* One mouse action of a BGI_INPUT script (script.c). A step, what one look
+ * of the program takes in, is an action and those after it with `joins`. */
+typedef struct bgi_script_mouse {
+    enum { BGI_SCRIPT_MOVE, BGI_SCRIPT_DOWN, BGI_SCRIPT_UP } op;
+    int button;      /* 0 left, 1 right, 2 middle */
+    int x, y;        /* MOVE: where to, 0..32767 */
+    unsigned dt_ms;  /* script time since the action before (double clicks) */
+    bool joins;      /* part of the step of the action before */
+    size_t at;       /* the character of the script it comes from (0-based) */
+} bgi_script_mouse;
+
+/* Where a parse puts what it reads; any member may be NULL. */
+typedef struct bgi_script_sink {
+    void (*key)(void *ctx, unsigned char b);            /* each getch() byte */
+    void (*mouse)(void *ctx, const bgi_script_mouse *m); /* each mouse action */
+    void *ctx;
+} bgi_script_sink;
+
+/* Parses a BGI_INPUT script, calling the sink's key and mouse in the
+ * script's order (sink NULL: only validate). Returns the number of bytes
+ * (*nmouse, if not NULL, the number of mouse actions), or -EINVAL (nothing
+ * emitted past the error is meaningful) with what is wrong and where in
+ * why (NULL: not wanted). */
+int bgi_script_parse(const char *script, const bgi_script_sink *sink, int *nmouse, char *why, size_t whylen);
 
 /* Opens the scripted source s (ops bgi_source_script) on a copy of script,
  * as its open does on BGI_INPUT. Returns 0 or a negative errno, saying why. */
 int bgi_script_source_open(struct bgi_input_source *s, const char *script, char *why, size_t whylen);
+/* The script of s has mouse events. */
+bool bgi_script_source_has_mouse(const struct bgi_input_source *s);
+/* Its mouse steps move m (which then is present, as a mouse would be). */
+void bgi_script_source_attach(struct bgi_input_source *s, bgi_mouse *m);
+/* The program looks at the mouse (what: which query, one of BGI_LOOK_*): a
+ * query that already saw the present state lets the next step happen,
+ * when the keys before it were taken from q (script.c says why). */
+void bgi_script_source_look(struct bgi_input_source *s, bgi_keyq *q, unsigned what);
+enum { BGI_LOOK_X, BGI_LOOK_Y, BGI_LOOK_STATE, BGI_LOOK_ISCLICK, BGI_LOOK_GETCLICK = BGI_LOOK_ISCLICK + 10 };
 
 /* Opens a source into in->src[in->nsrc]. Failure is logged in one line
  * (at debug level when quiet: an expected absence) and returns its errno. */

@@ -58,6 +58,16 @@ int main(void)
         {"\\b", "BGI_INPUT, character 1: unknown escape \\b "},
         {"\\\x01", "BGI_INPUT, character 1: unknown escape \\\\x01 "},
         {"ok{}", "BGI_INPUT, character 3: unknown key {} "},
+        /* mouse events: a wrong one is an error where it starts, like a key */
+        {"ab{move}", "BGI_INPUT, character 3: {move} needs a position: {move X,Y}, e.g. {move 100,200}"},
+        {"{click 10}", "BGI_INPUT, character 1: {click 10}: the position is not X,Y (two numbers 0..32767 after one space, e.g. {click 100,200})"},
+        {"x{move 1,2,3}", "BGI_INPUT, character 2: {move 1,2,3}: the position is not X,Y "},
+        {"{move  1,2}", "BGI_INPUT, character 1: {move  1,2}: the position is not X,Y "},
+        {"{move -1,2}", "BGI_INPUT, character 1: {move -1,2}: the position is not X,Y "},
+        {"{lup 32768,0}", "BGI_INPUT, character 1: {lup 32768,0}: the position is not X,Y "},
+        {"{ldown 1,}", "BGI_INPUT, character 1: {ldown 1,}: the position is not X,Y "},
+        {"{clik 1,2}", "BGI_INPUT, character 1: unknown key {clik 1,2} (keys: {up} "},
+        {"{rclick 1,2", "BGI_INPUT, character 1: \"{rclick 1,2\" has no closing } "},
     };
     for (size_t i = 0; i < sizeof msgs / sizeof msgs[0]; i++) {
         char why[512] = "";
@@ -115,6 +125,83 @@ int main(void)
     CHECK(bgi_input_exhausted(&in));
     bgi_input_close(&in);
     free(lng);
+
+    /* mouse events: only the scripted source paces them */
+    memset(&q, 0, sizeof q);
+    CHECK_EQ(bgi_input_parse_script("a{click 1,2}", &q), -ENOTSUP);
+    CHECK(bgi_keyq_empty(&q));
+    {
+        /* keys before a step are taken first; one step per look; keys after
+         * it wait; a query that already saw the state moves the script on */
+        setenv("BGI_INPUT", "a{ldown 100,200}{move 300,50}{lup}b{click 9000,7}c", 1);
+        bgi_input_open(&in, false);
+        bgi_input_release_stdin(&in);
+        unsigned b;
+        int x, y;
+        CHECK(bgi_input_mouse_present(&in)); /* a script that moves the mouse is one */
+        CHECK(bgi_input_poll(&in, 0));
+        CHECK_EQ(bgi_keyq_get(&in.q), 'a');
+        bgi_input_mouse_state(&in, &b, &x, &y); /* the key was not taken when it looked */
+        CHECK_EQ(b, 0u);
+        CHECK_EQ(x, 320);
+        CHECK(!bgi_input_poll(&in, 0)); /* the press at 100,200 */
+        bgi_input_mouse_state(&in, &b, &x, &y);
+        CHECK_EQ(b, 1u);
+        CHECK_EQ(x, 100);
+        CHECK_EQ(y, 200);
+        CHECK(bgi_input_ismouseclick(&in, 0x201));
+        CHECK_EQ(bgi_input_mousex(&in), 100);
+        CHECK_EQ(bgi_input_mousey(&in), 200); /* x then y: one position */
+        CHECK_EQ(bgi_input_mousex(&in), 300); /* x after x: the move */
+        CHECK_EQ(bgi_input_mousey(&in), 50);
+        bgi_input_mouse_state(&in, &b, &x, &y);
+        CHECK_EQ(b, 1u);
+        bgi_input_mouse_state(&in, &b, &x, &y); /* seen: the release */
+        CHECK_EQ(b, 0u);
+        CHECK(bgi_input_poll(&in, 0));
+        CHECK_EQ(bgi_keyq_get(&in.q), 'b');
+        CHECK(!bgi_input_poll(&in, 0)); /* the press of the click, kept inside the screen */
+        bgi_input_mouse_state(&in, &b, &x, &y);
+        CHECK_EQ(b, 1u);
+        CHECK_EQ(x, 639);
+        CHECK_EQ(y, 7);
+        CHECK(!bgi_input_poll(&in, 0)); /* its release */
+        bgi_input_mouse_state(&in, &b, &x, &y);
+        CHECK_EQ(b, 0u);
+        CHECK(bgi_input_poll(&in, 0));
+        CHECK_EQ(bgi_keyq_get(&in.q), 'c');
+        int cx = -1, cy = -1, clicks = 0;
+        while (bgi_input_ismouseclick(&in, 0x201)) {
+            bgi_input_getmouseclick(&in, 0x201, &cx, &cy);
+            clicks++;
+        }
+        CHECK_EQ(clicks, 2);
+        CHECK_EQ(cx, 639);
+        CHECK(!bgi_input_ismouseclick(&in, 0x203)); /* two clicks 1 s apart: not a double click */
+        CHECK(!bgi_input_poll(&in, 0));
+        CHECK(bgi_input_exhausted(&in));
+        bgi_input_close(&in);
+
+        setenv("BGI_INPUT", "{dblclick 5,6}", 1);
+        bgi_input_open(&in, false);
+        bgi_input_release_stdin(&in);
+        for (int i = 0; i < 4; i++)
+            CHECK(!bgi_input_poll(&in, 0));
+        CHECK(bgi_input_ismouseclick(&in, 0x203));
+        bgi_input_getmouseclick(&in, 0x203, &cx, &cy);
+        CHECK_EQ(cx, 5);
+        CHECK_EQ(cy, 6);
+        bgi_input_close(&in);
+
+        /* a getch waiting on a script of steps does not wait for ever */
+        setenv("BGI_INPUT", "{click 1,1}{rclick 2,2}z", 1);
+        bgi_input_open(&in, false);
+        bgi_input_release_stdin(&in);
+        CHECK(bgi_input_poll(&in, -1));
+        CHECK_EQ(bgi_keyq_get(&in.q), 'z');
+        CHECK(bgi_input_ismouseclick(&in, 0x204));
+        bgi_input_close(&in);
+    }
 
     /* a bad script is reported and skipped */
     setenv("BGI_INPUT", "{nope}", 1);

@@ -118,6 +118,15 @@ static void look(bgi_input *in, unsigned what)
             bgi_script_source_look(&in->src[i], &in->q, what);
 }
 
+/* The program put the pointer somewhere (INT 33h function 4), to read it
+ * back: new to every query of a script. */
+static void changed(bgi_input *in)
+{
+    for (int i = 0; i < in->nsrc; i++)
+        if (in->src[i].ops == &bgi_source_script)
+            bgi_script_source_changed(&in->src[i]);
+}
+
 static unsigned kind_look(int kind, unsigned base)
 {
     unsigned k = (unsigned)(kind - 0x200); /* WM_MOUSEMOVE .. WM_MBUTTONDBLCLK */
@@ -234,6 +243,7 @@ void bgi_input_mouse_show(bgi_input *in, bool shown)
 
 void bgi_input_mouse_warp(bgi_input *in, int x, int y)
 {
+    changed(in);
     bgi_mouse *m = mouse_of(in);
     if (m)
         bgi_mouse_warp(m, x, y);

@@ -72,6 +72,9 @@ void bgi_script_source_attach(struct bgi_input_source *s, bgi_mouse *m);
  * query that already saw the present state lets the next step happen,
  * when the keys before it were taken from q (script.c says why). */
 void bgi_script_source_look(struct bgi_input_source *s, bgi_keyq *q, unsigned what);
+/* The program set the pointer's position itself (INT 33h function 4): no
+ * query has seen it yet. */
+void bgi_script_source_changed(struct bgi_input_source *s);
 enum { BGI_LOOK_X, BGI_LOOK_Y, BGI_LOOK_STATE, BGI_LOOK_ISCLICK, BGI_LOOK_GETCLICK = BGI_LOOK_ISCLICK + 10 };
 
 /* Opens a source into in->src[in->nsrc]. Failure is logged in one line

@@ -22,7 +22,9 @@
  * and then at the next look at the input: a key poll (getch, kbhit) or a
  * mouse query that already saw the present state (mousex after mousex,
  * INT 33h function 3 after function 3; mousex then mousey read one
- * position). Keys after a step wait for it. A click is two steps (the
+ * position; the state before the first step counts as seen, so a
+ * program's first look sees the first step, while a position the
+ * program set itself, by INT 33h function 4, is new to every query). Keys after a step wait for it. A click is two steps (the
  * press, then the release), so a program polling the buttons sees the
  * button held once. Double clicks are told by the script's own clock: a
  * second press 1 s after the first is not one, {dblclick} is.
@@ -322,6 +324,7 @@ int bgi_script_source_open(bgi_input_source *s, const char *script, char *why, s
     bgi_script_sink sink = {.key = emit_buf, .mouse = emit_act, .ctx = p};
     bgi_script_parse(script, &sink, NULL, NULL, 0);
     p->clock_ms = STEP_MS;
+    p->seen = ~0u;
     s->priv = p;
     return 0;
 }
@@ -384,6 +387,13 @@ void bgi_script_source_look(bgi_input_source *s, bgi_keyq *q, unsigned what)
     if ((p->seen & bit) && step_due(p, q))
         step(p);
     p->seen |= bit;
+}
+
+void bgi_script_source_changed(bgi_input_source *s)
+{
+    script_src *p = s->priv;
+    if (p)
+        p->seen = 0;
 }
 
 static int script_open(bgi_input_source *s, char *why, size_t whylen)

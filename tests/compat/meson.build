@@ -10,7 +10,8 @@ compat_golden = meson.current_source_dir() / 'golden.txt'
 compat_work = meson.current_build_dir() / 'work'
 corpus = meson.current_source_dir() / 'corpus'
 
-# [name (corpus/NAME.c or .cpp), stdin, BGI_INPUT keys, exit status, text it must print]
+# [name, stdin, BGI_INPUT keys and mouse, exit status, text it must print,
+#  optionally the program (corpus/PROGRAM.c or .cpp; default: corpus/NAME.c or .cpp)]
 compat_cases = [
   ['tc_dda_line', '100 100 500 300\n', '', 0, 'Enter x1 y1 x2 y2'],
   ['tc_bresenham', '50 60\n400 200\n', '', 0, 'Enter end point'],
@@ -81,6 +82,19 @@ compat_cases = [
   ['wb_rgb_values', '', '', 0, 'LIGHTRED = 255 85 85\nCOLOR = 10 20 30, same: 1'],
   ['wb_winbgim_h', '', '', 0, 'current window 0, result 0\nwindow 3: Graphics error'],
   ['wb_hilbert', '', '', 0, ''],
+  # the mouse programs again, with a hand on the mouse (BGI_INPUT mouse events)
+  ['tc_mouse_int86_moved', '', '{move 450,50}', 0, '', 'tc_mouse_int86'],
+  ['tc_mouse_paint_drag', '',
+   '{ldown 100,100}{move 200,120}{move 250,300}{move 100,300}{lup}{move 400,400}{ldown}{move 500,450}{lup}\\e',
+   0, '', 'tc_mouse_paint'],
+  ['tc_mouse_boxes', '', '{click 100,150}{click 380,150}{move 700,10}{click}{rclick 300,300}', 0,
+   'mouse with 2 buttons\nset to 333,222\npress at 100,150\npress at 380,150\npress at 600,90\n2 boxes picked, right button at 300,220'],
+  ['wb_mouse_clicks', '', '{click 100,100}{click 200,150}{rclick 50,50}{click 300,400}\\e', 0,
+   '3 clicks, mouse at 300,400', 'wb_mouse_click'],
+  ['wb_mouse_handlers', '', '{move 100,100}{move 110,105}{click 120,110}{rclick 300,200}{move 400,300}x', 0,
+   '2 presses, 5 moves, last at 400,300'],
+  ['wb_mouse_sketch', '', '{click 100,100}{click 300,80}{click 350,300}{dblclick 120,320}{click 500,100}{click 600,200}\\e',
+   0, '6 points, pointer at 600,200'],
 ]
 
 compat_env = []
@@ -88,7 +102,8 @@ if get_option('b_sanitize') != 'none'
   compat_env += ['BAREBGI_SANITIZE_CFLAGS=-fsanitize=' + get_option('b_sanitize')]
 endif
 foreach c : compat_cases
-  src = corpus / c[0] + (fs.exists(corpus / c[0] + '.c') ? '.c' : '.cpp')
+  prog = c.length() > 5 ? c[5] : c[0]
+  src = corpus / prog + (fs.exists(corpus / prog + '.c') ? '.c' : '.cpp')
   test('compat-' + c[0], run_compat,
     args : [bgicc_tree, ppmcheck.full_path(), compat_golden, compat_work, c[0], src,
             c[1], c[2], c[3].to_string(), c[4]],

@@ -140,10 +140,10 @@ int main(void)
         int x, y;
         CHECK(bgi_input_mouse_present(&in)); /* a script that moves the mouse is one */
         CHECK(bgi_input_poll(&in, 0));
-        CHECK_EQ(bgi_keyq_get(&in.q), 'a');
-        bgi_input_mouse_state(&in, &b, &x, &y); /* the key was not taken when it looked */
+        bgi_input_mouse_state(&in, &b, &x, &y); /* the key is not taken yet */
         CHECK_EQ(b, 0u);
         CHECK_EQ(x, 320);
+        CHECK_EQ(bgi_keyq_get(&in.q), 'a');
         CHECK(!bgi_input_poll(&in, 0)); /* the press at 100,200 */
         bgi_input_mouse_state(&in, &b, &x, &y);
         CHECK_EQ(b, 1u);

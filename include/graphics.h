@@ -194,23 +194,45 @@ int getmaxmode(void);
 char *getmodename(int mode_number);
 char *getdrivername(void);
 void getmoderange(int graphdriver, int *lomode, int *himode);
-/* Driver and font registration: accepted for compatibility, drivers are built in.
- * The objects Turbo C's BGIOBJ linked in are these functions (they do
- * nothing): registerbgidriver(EGAVGA_driver) returns VGA,
- * registerbgifont(triplex_font) the font's number (TRIPLEX_FONT, SMALL_FONT,
- * SANS_SERIF_FONT, GOTHIC_FONT), as Borland's; NULL gives grInvalidDriver /
- * grInvalidFont, and so does any other pointer given to registerbgifont
- * (Borland checks the font header it points to; nothing else is a font). */
+/* Driver and font registration. Drivers and the four fonts are built in;
+ * the objects Turbo C's BGIOBJ linked in are these functions (they do
+ * nothing) and, for BGIOBJ /F, the *_far arrays: registerbgidriver
+ * returns the driver's number (EGAVGA_driver VGA, CGA_driver CGA,
+ * Herc_driver HERCMONO, ATT_driver ATT400, PC3270_driver PC3270,
+ * IBM8514_driver IBM8514; the screen is VGA's whatever was registered) and
+ * registerbgifont the font's (TRIPLEX_FONT, SMALL_FONT, SANS_SERIF_FONT,
+ * GOTHIC_FONT), as Borland's. Any other pointer is read as Borland's are:
+ * registerbgidriver takes a .BGI file's bytes ("pk\b\bBGI") as VGA,
+ * registerbgifont parses a .CHR file's bytes (the length is its header's;
+ * they must stay valid while the call runs) and from then on uses it for
+ * the font its header names (TRIP ... BOLD: fonts 1..10), before any file.
+ * NULL, anything else or a malformed font gives grInvalidDriver /
+ * grInvalidFont (grInvalidFontNum: a font name that is none of the ten). */
 int installuserdriver(const char *name, int (*detect)(void));
 int registerbgidriver(void (*driver)(void));
 int registerbgifont(void (*font)(void));
 int registerfarbgidriver(void *driver);
 int registerfarbgifont(void *font);
 void EGAVGA_driver(void);
+void CGA_driver(void);
+void Herc_driver(void);
+void ATT_driver(void);
+void PC3270_driver(void);
+void IBM8514_driver(void);
 void triplex_font(void);
 void small_font(void);
 void sansserif_font(void);
 void gothic_font(void);
+extern int EGAVGA_driver_far[];
+extern int CGA_driver_far[];
+extern int Herc_driver_far[];
+extern int ATT_driver_far[];
+extern int PC3270_driver_far[];
+extern int IBM8514_driver_far[];
+extern int triplex_font_far[];
+extern int small_font_far[];
+extern int sansserif_font_far[];
+extern int gothic_font_far[];
 /* setgraphbufsize - returns the previous size (4096 at first); fills need no fixed buffer here. */
 unsigned setgraphbufsize(unsigned bufsize);
 void *_graphgetmem(unsigned size);

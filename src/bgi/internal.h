@@ -104,6 +104,8 @@ const uint32_t *bgi_palette_lut(struct bgi *g);
 struct bgi_fonts *bgi_fonts_new(void);
 void bgi_fonts_free(struct bgi_fonts *fonts);
 void bgi_fonts_set_driver_dir(struct bgi_fonts *fonts, const char *path);
+/* The context's font table, created on first need (NULL: out of memory). */
+struct bgi_fonts *bgi_fonts_of(struct bgi *g);
 
 /* putimage's work (image.c): w x h cells (w, h < 2^31) with their top left
  * at canvas (x0, y0), combined by op, clipped to the viewport; widens a byte

@@ -40,8 +40,7 @@
 #include "internal.h"
 #include "../text/text.h"
 
-/* The font table, created on first need if the BGI layer has not yet. */
-static struct bgi_fonts *fonts_of(struct bgi *g)
+struct bgi_fonts *bgi_fonts_of(struct bgi *g)
 {
     if (!g->fonts)
         g->fonts = bgi_fonts_new();
@@ -55,7 +54,7 @@ static const bgi_stroke_font *current_stroke(struct bgi *g)
     if (g->text.font == DEFAULT_FONT)
         return NULL;
     const bgi_stroke_font *f = NULL;
-    struct bgi_fonts *fonts = fonts_of(g);
+    struct bgi_fonts *fonts = bgi_fonts_of(g);
     if (!fonts || bgi_fonts_get(fonts, g->text.font, &f) != grOk)
         return NULL;
     return f;
@@ -193,7 +192,7 @@ BGI_EXPORT void bgi_settextstyle(struct bgi *g, int font, int direction, int cha
         bgi_seterr(g, grError);
         return;
     }
-    struct bgi_fonts *fonts = fonts_of(g);
+    struct bgi_fonts *fonts = bgi_fonts_of(g);
     if (font < 0 || (font != DEFAULT_FONT && (!fonts || !bgi_fonts_valid(fonts, font)))) {
         bgi_log_bug("settextstyle: font %d", font);
         bgi_seterr(g, grInvalidFontNum);
@@ -270,7 +269,7 @@ BGI_EXPORT int bgi_installuserfont(struct bgi *g, const char *path)
 {
     if (!installed(g))
         return grNoInitGraph;
-    struct bgi_fonts *fonts = fonts_of(g);
+    struct bgi_fonts *fonts = bgi_fonts_of(g);
     int r = fonts ? bgi_fonts_install(fonts, path) : grNoFontMem;
     if (r < 0)
         bgi_seterr(g, r);

@@ -27,10 +27,19 @@ BGI_EXPORT int installuserdriver(const char *name, int (*detect)(void)) { (void)
  * (register.c). Each does something different so no linker folds them. */
 static volatile int linked_object;
 BGI_EXPORT void EGAVGA_driver(void) { linked_object = VGA; }
+BGI_EXPORT void CGA_driver(void) { linked_object = CGA; }
+BGI_EXPORT void Herc_driver(void) { linked_object = HERCMONO; }
+BGI_EXPORT void ATT_driver(void) { linked_object = ATT400; }
+BGI_EXPORT void PC3270_driver(void) { linked_object = PC3270; }
+BGI_EXPORT void IBM8514_driver(void) { linked_object = IBM8514; }
 BGI_EXPORT void triplex_font(void) { linked_object = TRIPLEX_FONT; }
 BGI_EXPORT void small_font(void) { linked_object = SMALL_FONT; }
 BGI_EXPORT void sansserif_font(void) { linked_object = SANS_SERIF_FONT; }
 BGI_EXPORT void gothic_font(void) { linked_object = GOTHIC_FONT; }
+/* BGIOBJ /F's far objects are data (Turbo C++ declares them int[]) */
+BGI_EXPORT int EGAVGA_driver_far[1], CGA_driver_far[1], Herc_driver_far[1], ATT_driver_far[1],
+    PC3270_driver_far[1], IBM8514_driver_far[1];
+BGI_EXPORT int triplex_font_far[1], small_font_far[1], sansserif_font_far[1], gothic_font_far[1];
 BGI_EXPORT int registerbgidriver(void (*driver)(void)) { return bgi_registerbgidriver(G, (const void *)driver); }
 BGI_EXPORT int registerbgifont(void (*font)(void)) { return bgi_registerbgifont(G, (const void *)font); }
 BGI_EXPORT int registerfarbgidriver(void *driver) { return bgi_registerbgidriver(G, driver); }

@@ -40,6 +40,25 @@ bool bgi_chr_is_chr(const void *buf, size_t len)
     return len >= 4 && memcmp(buf, "PK\b\b", 4) == 0;
 }
 
+size_t bgi_chr_size(const void *buf, size_t avail)
+{
+    const unsigned char *b = buf;
+    /* byte by byte, each looked at only when the ones before say there is
+     * more: a pointer to a font in memory has no length of its own */
+    if (!b || avail < 4 || !bgi_chr_is_chr(b, 4))
+        return 0;
+    size_t pre = 4;
+    while (pre < avail && pre < BGI_CHR_PREFIX_MAX && b[pre] != 0x1a)
+        pre++;
+    if (pre >= avail || b[pre] != 0x1a || avail - pre - 1 < 12)
+        return 0;
+    pre++;
+    size_t hs = u16(b + pre), fsize = u16(b + pre + 6);
+    if (hs < pre + 12 || hs + fsize > BGI_CHR_MAX_BYTES || hs + fsize > avail)
+        return 0;
+    return hs + fsize;
+}
+
 /* Number of commands of the glyph at data[off..len) up to and including
  * its end command; 0 if it runs off the end of the data. */
 static size_t glyph_commands(const unsigned char *data, size_t len, size_t off)
@@ -113,16 +132,10 @@ int bgi_chr_load(const void *file, size_t len, bgi_stroke_font **out, char name[
             return grInvalidFont;
         npts += 2 * (n - 1) + 1;
     }
-    bgi_stroke_font *f = calloc(1, sizeof *f);
-    int32_t *pts = malloc(npts * 2 * sizeof *pts);
-    if (!f || !pts) {
-        free(f);
-        free(pts);
+    bgi_stroke_font *f = bgi_stroke_font_new(npts, cap, dec);
+    if (!f)
         return grNoFontMem;
-    }
-    f->cap = cap;
-    f->dec = dec;
-    f->pts = pts;
+    int32_t *pts = f->pts;
     size_t k = 0, scans = 0;
     for (unsigned i = 0; i < nchars; i++) {
         bgi_stroke_glyph *g = &f->glyph[first + i];

@@ -57,6 +57,7 @@ struct bgi_fonts {
     struct {
         char *path;             /* user fonts: as installed */
         bgi_stroke_font *font;  /* NULL until loaded */
+        bgi_stroke_font *registered; /* registerbgifont's, for fonts 1..10 */
     } slot[NSLOTS];
     int nuser;
     char *driver_dir; /* initgraph's directory, when it is one */
@@ -84,6 +85,7 @@ void bgi_fonts_free(struct bgi_fonts *fonts)
     for (int i = 0; i < NSLOTS; i++) {
         free(fonts->slot[i].path);
         bgi_stroke_font_free(fonts->slot[i].font);
+        bgi_stroke_font_free(fonts->slot[i].registered);
     }
     free(fonts->driver_dir);
     free(fonts);
@@ -260,6 +262,10 @@ int bgi_fonts_get(struct bgi_fonts *fonts, int font, const bgi_stroke_font **out
     *out = NULL;
     if (!bgi_fonts_valid(fonts, font))
         return grInvalidFontNum;
+    if (fonts->slot[font].registered) {
+        *out = fonts->slot[font].registered;
+        return grOk;
+    }
     if (fonts->slot[font].font) {
         *out = fonts->slot[font].font;
         return grOk;
@@ -312,4 +318,26 @@ int bgi_fonts_install(struct bgi_fonts *fonts, const char *path)
     int id = BGI_FIRST_USER_FONT + fonts->nuser++;
     fonts->slot[id].path = copy;
     return id;
+}
+
+int bgi_fonts_register(struct bgi_fonts *fonts, const void *chr, size_t len)
+{
+    bgi_stroke_font *f = NULL;
+    char name[5];
+    int err = bgi_chr_load(chr, len, &f, name);
+    if (err != grOk)
+        return err;
+    /* Borland's table knows its fonts by the header's 4-letter name */
+    for (int i = 1; i <= 10; i++) {
+        if (strncasecmp(builtin[i].chr, name, 4) == 0) {
+            bgi_stroke_font_free(fonts->slot[i].registered);
+            fonts->slot[i].registered = f;
+            bgi_log_debug("registerbgifont: %s registered as font %d", name, i);
+            return i;
+        }
+    }
+    bgi_log_info("registerbgifont: a font named \"%s\" is none of Borland's ten (TRIP LITT SANS GOTH SCRI SIMP "
+                 "TSCR LCOM EURO BOLD): grInvalidFontNum", name);
+    bgi_stroke_font_free(f);
+    return grInvalidFontNum;
 }

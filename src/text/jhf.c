@@ -173,6 +173,21 @@ void bgi_stroke_font_free(bgi_stroke_font *f)
     free(f);
 }
 
+bgi_stroke_font *bgi_stroke_font_new(size_t npts, int cap, int dec)
+{
+    bgi_stroke_font *f = calloc(1, sizeof *f);
+    int32_t *pts = npts ? malloc(npts * 2 * sizeof *pts) : NULL;
+    if (!f || (npts && !pts)) {
+        free(f);
+        free(pts);
+        return NULL;
+    }
+    f->cap = cap;
+    f->dec = dec;
+    f->pts = pts;
+    return f;
+}
+
 /* Vertical extent (y down) of glyph g's points; false if it has none. */
 static bool glyph_yrange(const raw_glyph *g, const signed char *pts, int *ymin, int *ymax)
 {
@@ -240,18 +255,13 @@ int bgi_jhf_load(const char *buf, size_t len, int chr_cap, int chr_dec, bgi_stro
         dec = -descent;
     }
 
-    bgi_stroke_font *f = calloc(1, sizeof *f);
-    int32_t *fp = npts ? malloc(npts * 2 * sizeof *fp) : NULL;
-    if (!f || (npts && !fp)) {
-        free(f);
-        free(fp);
+    bgi_stroke_font *f = bgi_stroke_font_new(npts, cap, dec);
+    if (!f) {
         free(pts);
         free(g);
         return grNoFontMem;
     }
-    f->cap = cap;
-    f->dec = dec;
-    f->pts = fp;
+    int32_t *fp = f->pts;
     f->npts = npts;
     for (int i = 0; i < ng; i++) {
         bgi_stroke_glyph *o = &f->glyph[32 + i];

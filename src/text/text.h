@@ -73,6 +73,9 @@ typedef struct bgi_stroke_font {
 #define BGI_JHF_MAX_BYTES (1u << 20)
 int bgi_jhf_load(const char *buf, size_t len, int chr_cap, int chr_dec, bgi_stroke_font **out);
 void bgi_stroke_font_free(bgi_stroke_font *f);
+/* An empty font with room for npts points (f->pts) and these metrics;
+ * NULL when out of memory. */
+bgi_stroke_font *bgi_stroke_font_new(size_t npts, int cap, int dec);
 
 /* Parses a Borland .CHR stroked font (chr.c describes the format) into the
  * same form, in the file's own units (org_to_cap, org_to_dec and the width
@@ -82,6 +85,14 @@ void bgi_stroke_font_free(bgi_stroke_font *f);
  * file, a glyph without its end) or grNoFontMem. */
 #define BGI_CHR_MAX_BYTES (1u << 17)
 int bgi_chr_load(const void *buf, size_t len, bgi_stroke_font **out, char name[5]);
+/* The length of the .CHR that buf starts with, as its headers give it
+ * (header_size + font_size), reading no byte that the bytes before it do not
+ * promise and none at or past avail (SIZE_MAX: a font in memory of unknown
+ * size, registerbgifont's); 0 if it is no .CHR, its prefix text is longer
+ * than BGI_CHR_PREFIX_MAX, or it would be longer than avail or
+ * BGI_CHR_MAX_BYTES. bgi_chr_load then checks the rest. */
+#define BGI_CHR_PREFIX_MAX 512
+size_t bgi_chr_size(const void *buf, size_t avail);
 /* Does buf start with the .CHR signature "PK\b\b"? */
 bool bgi_chr_is_chr(const void *buf, size_t len);
 
@@ -118,6 +129,12 @@ int bgi_fonts_get(struct bgi_fonts *fonts, int font, const bgi_stroke_font **out
  * one for a path already installed, or grError when the table is full / the
  * path is NULL or empty. */
 int bgi_fonts_install(struct bgi_fonts *fonts, const char *path);
+/* registerbgifont of a .CHR in memory (len bytes): parsed now, kept for
+ * the font its name says (TRIP TRIPLEX_FONT ... BOLD BOLD_FONT) across
+ * initgraphs, and used before any file. Returns the font number,
+ * grInvalidFont (malformed), grInvalidFontNum (a name that is none of the
+ * ten) or grNoFontMem. */
+int bgi_fonts_register(struct bgi_fonts *fonts, const void *chr, size_t len);
 /* The directory initgraph was given, searched first for Borland's .CHR
  * files (and for installuserfont's bare names). Taken only when it is a
  * directory on this machine ("" is the current directory, as in Turbo C);

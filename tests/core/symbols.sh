@@ -4,7 +4,9 @@
 set -eu
 lib=$1
 incdir=$2
-allowed=$(sed -n 's/^[A-Za-z_].*[ *]\([A-Za-z_][A-Za-z0-9_]*\)(.*/\1/p' "$incdir/graphics.h" "$incdir/conio.h" "$incdir/dos.h" \
+# functions "... name(", and data "extern ... name[];" (BGIOBJ's far objects)
+allowed=$(sed -n -e 's/^extern .*[ *]\([A-Za-z_][A-Za-z0-9_]*\)\[\];.*/\1/p' \
+    -e 's/^[A-Za-z_].*[ *]\([A-Za-z_][A-Za-z0-9_]*\)(.*/\1/p' "$incdir/graphics.h" "$incdir/conio.h" "$incdir/dos.h" \
     "$incdir/turboc.h" "$incdir"/turboc/*.h | sort -u)
 # main: the weak one for programs whose main is void (src/compat/main.c)
 allowed="$allowed

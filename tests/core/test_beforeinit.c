@@ -1,5 +1,6 @@
 /* The calls Borland answers with grNoInitGraph before initgraph and after
- * closegraph; registerbgidriver/registerbgifont's return values; cprintf
+ * closegraph; registerbgidriver/registerbgifont's return values (every
+ * BGIOBJ object, near and far, a .BGI file's bytes); cprintf
  * at any length. Each of these was answered wrongly before (issue 12). */
 #include <stdio.h>
 #include <stdlib.h>
@@ -49,6 +50,24 @@ int main(void)
     CHECK_EQ(graphresult(), grInvalidFont);
     CHECK_EQ(registerbgifont(EGAVGA_driver), grInvalidFont); /* a driver is not a font */
     CHECK_EQ(registerbgidriver(NULL), grInvalidDriver);
+    CHECK_EQ(graphresult(), grInvalidDriver);
+    /* every driver object of Turbo C's BGIOBJ, and /F's far ones: its number */
+    CHECK_EQ(registerbgidriver(CGA_driver), CGA);
+    CHECK_EQ(registerbgidriver(Herc_driver), HERCMONO);
+    CHECK_EQ(registerbgidriver(ATT_driver), ATT400);
+    CHECK_EQ(registerbgidriver(PC3270_driver), PC3270);
+    CHECK_EQ(registerbgidriver(IBM8514_driver), IBM8514);
+    CHECK_EQ(registerfarbgidriver(EGAVGA_driver_far), VGA);
+    CHECK_EQ(registerfarbgidriver(Herc_driver_far), HERCMONO);
+    CHECK_EQ(registerfarbgifont(triplex_font_far), TRIPLEX_FONT);
+    CHECK_EQ(registerfarbgifont(gothic_font_far), GOTHIC_FONT);
+    CHECK_EQ(graphresult(), grOk);
+    /* a .BGI file's bytes read into memory, and anything else */
+    static const char egavga_bgi[] = "pk\b\bBGI Device Driver (EGAVGA) 2.00 - Mar 21 1988\r\n\x1a";
+    CHECK_EQ(registerfarbgidriver((void *)egavga_bgi), VGA);
+    static const char junk[] = "pk\b\bXYZ";
+    CHECK_EQ(registerfarbgidriver((void *)junk), grInvalidDriver);
+    CHECK_EQ(registerfarbgidriver((void *)gothic_font), grInvalidDriver); /* a font is not a driver */
     CHECK_EQ(graphresult(), grInvalidDriver);
 
     int gd = DETECT, gm;

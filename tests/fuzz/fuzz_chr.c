@@ -2,7 +2,9 @@
  * fuzz_chr.c - libFuzzer target for the Borland .CHR parser
  * (src/text/chr.c): parse, and for what loads the metrics at every
  * charsize and setusercharsize ratio and stroked drawing in both
- * directions on a small page, clipped and unclipped.
+ * directions on a small page, clipped and unclipped; and the same bytes as
+ * registerbgifont takes a font in memory (bgi_chr_size, bgi_fonts_register):
+ * never read past the data, rejected exactly as the parser rejects them.
  */
 #include <stddef.h>
 #include <stdint.h>
@@ -13,6 +15,34 @@
 #include "graphics.h"
 #include "text/text.h"
 
+/* registerbgifont's way to a font in memory: its length from its headers
+ * (never past the data), then the same parser and the font table. */
+static void in_memory(const uint8_t *data, size_t size, const char *name)
+{
+    size_t k = bgi_chr_size(data, size);
+    if (k > size)
+        abort();
+    bgi_stroke_font *f = NULL;
+    int r = k ? bgi_chr_load(data, k, &f, NULL) : grInvalidFont;
+    bgi_stroke_font_free(f);
+    struct bgi_fonts *fonts = bgi_fonts_new();
+    if (!fonts)
+        return;
+    int id = k ? bgi_fonts_register(fonts, data, k) : grInvalidFont;
+    if (r == grOk) {
+        /* a known name gets its number (1..10), any other grInvalidFontNum */
+        if (id != grInvalidFontNum && (id < 1 || id > 10))
+            abort();
+        const bgi_stroke_font *got = NULL;
+        if (id > 0 && (bgi_fonts_get(fonts, id, &got) != grOk || !got))
+            abort(); /* the registered font is what the table gives */
+    } else if (id != r) {
+        abort(); /* rejected as the file would be */
+    }
+    (void)name;
+    bgi_fonts_free(fonts);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     bgi_stroke_font *f = NULL;
@@ -20,10 +50,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     int r = bgi_chr_load(data, size, &f, name);
     if ((r == grOk) != (f != NULL) || (r != grOk && r != grInvalidFont && r != grNoFontMem))
         abort(); /* a font exactly when the result says so, and only Borland's codes */
-    if (!f)
+    if (!f) {
+        in_memory(data, size, NULL);
         return 0;
+    }
     if (f->cap < 1 || f->dec > 0)
         abort(); /* the metrics the parser promises */
+    in_memory(data, size, name);
     static const unsigned char text[] = "AZaz09 !~\x01\x7f\x80\xff";
     size_t n = sizeof text - 1;
     bgi_canvas page;

@@ -3,9 +3,12 @@
  * the directory given to initgraph (when it is one here; "" is the current
  * directory), then $BGI_FONTDIR, any case of the name, before the Hershey
  * stand-ins; installuserfont with a path or a bare name; a malformed file
- * is grInvalidFont and DEFAULT_FONT. The .CHR files are made by chrgen with
+ * is grInvalidFont and DEFAULT_FONT; registerbgifont of a .CHR's bytes in
+ * memory. The .CHR files are made by chrgen with
  * metrics unlike the Hershey stand-ins', so textheight tells which was used.
  */
+#include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -28,8 +31,9 @@ static void write_file(const char *dir, const char *name, const void *b, size_t 
         fclose(f);
 }
 
-/* A .CHR of Hershey's face `jhf` at org_to_cap cap, org_to_dec dec, in dir/name. */
-static void make_chr(const char *dir, const char *name, const char *jhf, int cap, int dec)
+/* The bytes of a .CHR named name4 of Hershey's face `jhf` at org_to_cap cap,
+ * org_to_dec dec (malloc'ed, *len bytes). */
+static unsigned char *build_chr(const char *name4, const char *jhf, int cap, int dec, size_t *len)
 {
     char path[4096];
     snprintf(path, sizeof path, "%s/%s", BAREBGI_HERSHEY_DIR, jhf);
@@ -40,14 +44,63 @@ static void make_chr(const char *dir, const char *name, const char *jhf, int cap
         fclose(f);
     bgi_stroke_font *font = NULL;
     CHECK_EQ(bgi_jhf_load(buf, n, cap, dec, &font), grOk);
-    size_t len = 0;
     const char *err = NULL;
-    unsigned char *chr = font ? chrgen_build(font, "TEST", 32, 126, &len, &err) : NULL;
+    unsigned char *chr = font ? chrgen_build(font, name4, 32, 126, len, &err) : NULL;
     CHECK(chr != NULL);
+    bgi_stroke_font_free(font);
+    return chr;
+}
+
+static void open_with(const char *path);
+
+/* registerbgifont of .CHR bytes in memory, as a program that embeds them does. */
+static void registered(const char *dir)
+{
+    size_t len = 0, other = 0;
+    unsigned char *goth = build_chr("GOTH", "futural.jhf", 30, -8, &len);
+    unsigned char *file = build_chr("GOTH", "futural.jhf", 20, -5, &other);
+    CHECK_EQ(bgi_chr_size(goth, len), len);
+    CHECK_EQ(bgi_chr_size(goth, len - 1), 0u); /* never past what is there */
+    CHECK_EQ(bgi_chr_size(goth, SIZE_MAX), len);
+    write_file(dir, "GOTH.CHR", file, other);
+    CHECK_EQ(registerfarbgifont(goth), GOTHIC_FONT);
+    CHECK_EQ(graphresult(), grOk);
+    goth[CHRGEN_HEADER] = 'x'; /* the caller's bytes may change: the font was parsed */
+    for (int round = 0; round < 2; round++) { /* kept across initgraphs */
+        open_with(dir);
+        settextstyle(GOTHIC_FONT, HORIZ_DIR, 4);
+        CHECK_EQ(graphresult(), grOk);
+        CHECK_EQ(textheight("H"), 38); /* the registered font, not GOTH.CHR (25) beside it */
+        closegraph();
+    }
+    /* malformed (the header byte above), not a font, a name Borland has no place for */
+    CHECK_EQ(registerbgifont((void (*)(void))goth), grInvalidFont);
+    CHECK_EQ(graphresult(), grInvalidFont);
+    static const unsigned char junk[16] = "not a font";
+    CHECK_EQ(registerfarbgifont((void *)junk), grInvalidFont);
+    unsigned char *odd = build_chr("ABCD", "futural.jhf", 30, -8, &len);
+    CHECK_EQ(registerfarbgifont(odd), grInvalidFontNum);
+    CHECK_EQ(graphresult(), grInvalidFontNum);
+    unsigned char *trip = build_chr("trip", "futural.jhf", 12, -3, &len); /* any case */
+    CHECK_EQ(registerfarbgifont(trip), TRIPLEX_FONT);
+    open_with(dir);
+    settextstyle(TRIPLEX_FONT, HORIZ_DIR, 4);
+    CHECK_EQ(textheight("H"), 15);
+    closegraph();
+    free(goth);
+    free(file);
+    free(odd);
+    free(trip);
+}
+
+/* A .CHR of Hershey's face `jhf` at org_to_cap cap, org_to_dec dec, in dir/name. */
+static void make_chr(const char *dir, const char *name, const char *jhf, int cap, int dec)
+{
+    size_t len = 0;
+    unsigned char *chr = build_chr("TEST", jhf, cap, dec, &len);
     if (chr)
         write_file(dir, name, chr, len);
     free(chr);
-    bgi_stroke_font_free(font);
 }
 
 static char *sub(const char *name)
@@ -158,6 +211,8 @@ int main(void)
     CHECK_EQ(ts.font, DEFAULT_FONT);
     CHECK_EQ(textheight("H"), 32); /* the 8x8 font at size 4 */
     closegraph();
+
+    registered(sub("registered"));
 
     char cmd[4200];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", base);

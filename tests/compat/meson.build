@@ -10,8 +10,31 @@ compat_golden = meson.current_source_dir() / 'golden.txt'
 compat_work = meson.current_build_dir() / 'work'
 corpus = meson.current_source_dir() / 'corpus'
 
+# Borland .CHR fonts for the font programs, made from Hershey faces unlike
+# the stand-ins (so the pictures show which was read): a Turbo C folder's
+# files, under the names Borland's have.
+compat_chr = {}
+foreach f : [['trip.chr', 'TRIP', 'gothiceng.jhf', '24', '-6'], ['MYFONT.CHR', 'MYFT', 'scriptc.jhf', '25', '-6'],
+             ['SANS.CHR', 'SANS', 'timesi.jhf', '25', '-6'], ['TRIP.CHR', 'TRIP', 'cursive.jhf', '24', '-6'],
+             ['LITT.CHR', 'LITT', 'futuram.jhf', '7', '-1']]
+  dir = f[1] == 'TRIP' and f[0] == 'TRIP.CHR' ? 'fontdir' : 'beside'
+  compat_chr += {dir + '/' + f[0] : custom_target('compat-' + dir + '-' + f[0],
+    input : get_option('hershey_dir') / f[2], output : dir + '-' + f[0],
+    command : [text_mkchr, '--name', f[1], '--cap', f[3], '--dec', f[4], '@INPUT@', '@OUTPUT@'])}
+endforeach
+# a truncated one: grInvalidFont
+compat_chr += {'beside/BROKEN.CHR' : custom_target('compat-broken-chr', input : compat_chr['beside/MYFONT.CHR'],
+  output : 'BROKEN.CHR', command : [find_program('head'), '-c', '300', '@INPUT@'], capture : true)}
+chr_file = {}
+chr_targets = []
+foreach k, t : compat_chr
+  chr_file += {k : t.full_path()}
+  chr_targets += t
+endforeach
+
 # [name, stdin, BGI_INPUT keys and mouse, exit status, text it must print,
-#  optionally the program (corpus/PROGRAM.c or .cpp; default: corpus/NAME.c or .cpp)]
+#  optionally the program (corpus/PROGRAM.c or .cpp; default: corpus/NAME.c or .cpp),
+#  optionally run-compat.sh's --file/--env arguments]
 compat_cases = [
   ['tc_dda_line', '100 100 500 300\n', '', 0, 'Enter x1 y1 x2 y2'],
   ['tc_bresenham', '50 60\n400 200\n', '', 0, 'Enter end point'],
@@ -95,6 +118,18 @@ compat_cases = [
    '2 presses, 5 moves, last at 400,300'],
   ['wb_mouse_sketch', '', '{click 100,100}{click 300,80}{click 350,300}{dblclick 120,320}{click 500,100}{click 600,200}\\e',
    0, '6 points, pointer at 600,200'],
+  # Borland .CHR fonts and image files
+  ['tc_chr_fonts', '', '', 0,
+   'Triplex: font 1, ok, textheight 30\nSans serif: font 3, ok, textheight 31\nSmall font: font 2, ok, textheight 13\n' +
+   'My own font: font 11, ok, textheight 23\nBroken font: font 12, Invalid font file, textheight 24\ninstalluserfont: 11 12',
+   '', ['--file', 'trip.chr=' + chr_file['beside/trip.chr'], '--file', 'MYFONT.CHR=' + chr_file['beside/MYFONT.CHR'],
+        '--file', 'BROKEN.CHR=' + chr_file['beside/BROKEN.CHR']]],
+  ['tc_chr_bgidir', '', '', 0, 'Triplex: ok, textheight 30\nSans serif: ok, textheight 31\nSmall: ok\nGothic: Font file not found',
+   '', ['--file', 'BGI/SANS.CHR=' + chr_file['beside/SANS.CHR'], '--file', 'fonts/TRIP.CHR=' + chr_file['fontdir/TRIP.CHR'],
+        '--file', 'fonts/LITT.CHR=' + chr_file['beside/LITT.CHR'], '--env', 'BGI_FONTDIR=fonts']],
+  ['tc_usercharsize', '', '', 0, 'widths'],
+  ['tc_registerfont_mem', '', '', 0, 'registered as font 4 (GOTHIC_FONT is 4)\ntextheight at 4: 38\ndamaged copy: -13'],
+  ['wb_imagefiles', '', '', 0, 'bmp: 0\npng: 0\nppm: 0\nbmp at 560,300: 0\ninside the box: 0'],
 ]
 
 compat_env = []
@@ -102,13 +137,13 @@ if get_option('b_sanitize') != 'none'
   compat_env += ['BAREBGI_SANITIZE_CFLAGS=-fsanitize=' + get_option('b_sanitize')]
 endif
 foreach c : compat_cases
-  prog = c.length() > 5 ? c[5] : c[0]
+  prog = c.length() > 5 and c[5] != '' ? c[5] : c[0]
   src = corpus / prog + (fs.exists(corpus / prog + '.c') ? '.c' : '.cpp')
   test('compat-' + c[0], run_compat,
     args : [bgicc_tree, ppmcheck.full_path(), compat_golden, compat_work, c[0], src,
-            c[1], c[2], c[3].to_string(), c[4]],
+            c[1], c[2], c[3].to_string(), c[4]] + (c.length() > 6 ? c[6] : []),
     env : compat_env,
-    depends : [libbarebgi, ppmcheck],
+    depends : [libbarebgi, ppmcheck] + chr_targets,
     suite : 'compat', timeout : 180)
 endforeach
 

@@ -5,25 +5,46 @@
 # expected status and print the expected text, and draw the same picture,
 # whose checksum must be the golden one.
 #
-#   run-compat.sh BGICC PPMCHECK GOLDEN WORKDIR NAME SOURCE STDIN KEYS EXIT [TEXT]
+#   run-compat.sh BGICC PPMCHECK GOLDEN WORKDIR NAME SOURCE STDIN KEYS EXIT [TEXT
+#                 [--file DEST=SRC]... [--env VAR=VALUE]...]
 #
 # STDIN is printf %b text for the program's stdin; KEYS a BGI_INPUT script;
 # TEXT lines the program must print (each somewhere in its output)
 # ("" for none). C builds: cc; cc -std=gnu89; cc with GCC 14's errors
 # (-Werror=implicit-function-declaration -Werror=implicit-int, placed
 # where the compiler's defaults are, before bgicc's options); clang. C++:
-# c++, clang++. BAREBGI_UPDATE_GOLDEN=1 records the checksum.
+# c++, clang++. --file copies SRC to DEST in the program's directory (DEST
+# may name a subdirectory: a Turbo C folder's BGI/TRIP.CHR); --env sets a
+# variable for the runs. BAREBGI_UPDATE_GOLDEN=1 records the checksum.
 set -eu
 bgicc=$1 ppmcheck=$2 golden=$3 top=$4 name=$5 src=$6 input=$7 keys=$8 want_exit=$9
 shift 9
 want_text=${1:-}
+[ $# -gt 0 ] && shift
+files= runenv=
+while [ $# -gt 1 ]; do
+    case $1 in
+    --file) files="$files
+$2" ;;
+    --env) runenv="$runenv $2" ;;
+    *) echo "run-compat.sh: unknown option $1"; exit 2 ;;
+    esac
+    shift 2
+done
 
 fail() { echo "FAIL: $name: $*"; exit 1; }
+# shellcheck source=../golden-check.sh
+. "$(dirname "$0")/../golden-check.sh"
 
 work=$top/$name
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
+printf '%s\n' "$files" | while IFS= read -r f; do
+    [ -n "$f" ] || continue
+    mkdir -p "$(dirname "${f%%=*}")"
+    cp "${f#*=}" "${f%%=*}"
+done
 
 case $src in
 *.cpp)
@@ -59,7 +80,8 @@ for v in "$@"; do
         fail "does not build with $label ($envset $extra)"
     fi
     status=0
-    printf '%b' "$input" | env -u BGI_INPUT "$keyenv" BGI_BACKEND=memory BGI_SNAPSHOT="$work/$label.ppm" \
+    # shellcheck disable=SC2086 # the --env settings split on purpose
+    printf '%b' "$input" | env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$label.ppm" \
         timeout 60 "./prog-$label" >"stdout-$label.txt" 2>"stderr-$label.txt" || status=$?
     [ "$status" = "$want_exit" ] ||
         { cat "stderr-$label.txt"; fail "$label build: exit status $status, expected $want_exit"; }
@@ -74,7 +96,8 @@ for v in "$@"; do
         first_sum=$sum
         first_label=$label
         # to look at
-        printf '%b' "$input" | env -u BGI_INPUT "$keyenv" BGI_BACKEND=memory BGI_SNAPSHOT="$work/$name.png" \
+        # shellcheck disable=SC2086
+        printf '%b' "$input" | env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$name.png" \
             timeout 60 "./prog-$label" >/dev/null 2>&1 || true
     elif [ "$sum" != "$first_sum" ]; then
         fail "the $label build draws another picture than the $first_label build ($sum, $first_sum)"
@@ -85,17 +108,5 @@ for v in "$@"; do
     fi
 done
 
-(
-    flock 9
-    if [ "${BAREBGI_UPDATE_GOLDEN:-0}" = 1 ]; then
-        grep -v "^$name " "$golden" >"$golden.tmp" 2>/dev/null || true
-        echo "$name $first_sum" >>"$golden.tmp"
-        sort "$golden.tmp" >"$golden"
-        rm -f "$golden.tmp"
-    fi
-) 9>"$top/golden.lock"
-expect=$(awk -v n="$name" '$1 == n { print $2 }' "$golden")
-[ -n "$expect" ] ||
-    fail "no golden checksum for $name (got $first_sum; look at $work/$name.png, then BAREBGI_UPDATE_GOLDEN=1 records it)"
-[ "$first_sum" = "$expect" ] || fail "checksum $first_sum, golden $expect (see $work/$name.png)"
+golden_check "$name" "$first_sum" "$golden" "$top" "$work/$name.png"
 echo "ok: $name: built $# ways, same picture, $work/$name.png"

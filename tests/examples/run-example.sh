@@ -25,6 +25,8 @@ fi
 [ "$1" = "--" ] && shift
 
 fail() { echo "FAIL: $name: $*"; exit 1; }
+# shellcheck source=../golden-check.sh
+. "$(dirname "$0")/../golden-check.sh"
 
 
 # Install once (the tests run in parallel): into a private prefix inside
@@ -93,20 +95,5 @@ echo "snapshot: $work/out.ppm (and out.png)"
 "$ppmcheck" out.ppm size 640 480 "$@" || fail "the drawing is wrong (see $work/out.png)"
 
 sum=$("$ppmcheck" out.ppm checksum -)
-(
-    flock 9
-    if [ "${BAREBGI_UPDATE_GOLDEN:-0}" = 1 ]; then
-        grep -v "^$name " "$golden" >"$golden.tmp" 2>/dev/null || true
-        echo "$name $sum" >>"$golden.tmp"
-        sort "$golden.tmp" >"$golden"
-        rm -f "$golden.tmp"
-        echo "golden checksum of $name recorded: $sum"
-    fi
-) 9>"$top/golden.lock"
-expect=$(awk -v n="$name" '$1 == n { print $2 }' "$golden")
-if [ -z "$expect" ]; then
-    # A new case has no checksum until someone looks at the picture and records it.
-    fail "no golden checksum for $name in $golden (got $sum; look at $work/out.png, then BAREBGI_UPDATE_GOLDEN=1 records it)"
-fi
-[ "$sum" = "$expect" ] || fail "checksum $sum, golden $expect (see $work/out.png)"
+golden_check "$name" "$sum" "$golden" "$top" "$work/out.png"
 echo "ok: $name"

@@ -224,8 +224,9 @@ static const struct lab_qa post[] = {
       "Colouring every pixel inside a closed polygon: by scan lines (edge table, active edge list) "
       "or from a seed point (flood fill, boundary fill). See experiment 13." },
     { "Draw the hut on the Linux platform.",
-      "bgilab run figures --figure hut, or the manual's program compiled with barebgi: "
-      "cc hut.c $(pkg-config --cflags --libs barebgi) -o hut && ./hut on the console." },
+      "bgilab run figures --figure hut, or the manual's program as it is, with barebgi: "
+      "bgicc -r hut.c on the console (builds ./hut and runs it; or "
+      "cc hut.c $(pkg-config --cflags --libs barebgi) -o hut && ./hut)." },
     { NULL, NULL }
 };
 

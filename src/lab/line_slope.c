@@ -86,8 +86,9 @@ static const struct lab_qa pre[] = {
 };
 static const struct lab_qa post[] = {
     { "How to implement this experiment in Linux?",
-      "With barebgi: the same graphics.h calls (initgraph, putpixel, getch) compile with "
-      "cc prog.c $(pkg-config --cflags --libs barebgi) -o prog and run ./prog on the console; bgilab run line-slope shows this one." },
+      "With barebgi: the same graphics.h calls (initgraph, putpixel, getch) build unchanged; "
+      "bgicc -r prog.c builds ./prog and runs it on the console (as Turbo C's Ctrl+F9; "
+      "or cc prog.c $(pkg-config --cflags --libs barebgi) -o prog); bgilab run line-slope shows this one." },
     { "What are the challenges to face in this experiment?",
       "Floating-point multiplication per pixel (slow), gaps when |m| > 1 unless one steps along "
       "y instead, a division by zero for vertical lines, and end points that must be ordered." },

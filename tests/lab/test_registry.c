@@ -108,5 +108,8 @@ int main(void)
     CHECK(strstr(lab_find("midpoint-circle")->pre[0].a, "d = 2p + 1") != NULL);
     CHECK(strstr(lab_find("bresenham-ellipse")->pre[0].a, "82 of the 400") != NULL);
     CHECK(strstr(lab_find("figures")->post[1].a, "pkg-config --cflags --libs barebgi") != NULL);
+    /* the one command the README gives students, in the answers that say how to build */
+    CHECK(strstr(lab_find("figures")->post[1].a, "bgicc -r hut.c") != NULL);
+    CHECK(strstr(lab_find("line-slope")->post[0].a, "bgicc -r prog.c") != NULL);
     return check_done("test_registry");
 }

@@ -524,6 +524,22 @@ for t in $TESTS; do
     mouse-*) mouse ${t#mouse-} ;;
     hotplug-*) hotplug ${t#hotplug-} ;;
     syndrop-*) syndrop ${t#syndrop-} ;;
+    sound)
+        # dos.h's sound/nosound through the VT's KIOCSOUND to the PC speaker
+        # (pcspkr, a module); QEMU writes what it plays to a wav file that
+        # run.py checks after power-off
+        grep -q '^pcspkr ' /proc/modules || insmod /lib/modules/pcspkr.ko || fail sound-insmod pcspkr
+        wait_file /proc/bus/input/devices 'PC Speaker' || fail sound-device "no PC Speaker in /proc/bus/input/devices"
+        BGI_BACKEND=drm labdemo sound
+        check sound-exit 0 $? ;;
+    maxsize-*)
+        # WinBGIm's getmaxwidth/getmaxheight: the display's real size (run.py
+        # gives this VGA 1280x960), read from sysfs before initgraph and from
+        # the open display after
+        out=$(BGI_BACKEND=${t#maxsize-} labdemo maxsize 2>&1)
+        echo "$out" | sed 's/^/  | /'
+        check "$t-before" "@@MAXSIZE before 1280 960" "$(echo "$out" | grep '^@@MAXSIZE before')"
+        check "$t-open" "@@MAXSIZE open 1280 960" "$(echo "$out" | grep '^@@MAXSIZE open')" ;;
     labfallback)
         # a graphics.h program as a user without access: the reasons reach
         # stderr through the BGI layer, and it still draws (on memory)

@@ -37,6 +37,14 @@
  *                           "@@LAB crtmode-back", getch, closegraph; every key
  *                           as "@@KEY <step> <k> -1" (on a console with stdout
  *                           on the VT: printf through the DOS text layer)
+ *   labdemo sound           initgraph, then Turbo C's siren in two notes:
+ *                           sound(440), delay(600), nosound(), delay(400),
+ *                           sound(880), delay(600), nosound(), delay(400);
+ *                           "@@SOUND <step>" on stderr before each (the host
+ *                           hears QEMU's PC speaker through a wav file)
+ *   labdemo maxsize         "@@MAXSIZE before <getmaxwidth> <getmaxheight>"
+ *                           before initgraph (what the display reports), then
+ *                           "@@MAXSIZE open <w> <h>" with the display open
  * Options before the command: --uid N --gid N (drop privileges first).
  */
 #include <signal.h>
@@ -47,6 +55,7 @@
 #include <unistd.h>
 
 #include "barebgi.h"
+#include "dos.h"
 #include "graphics.h"
 #include "guest_user.h"
 
@@ -336,6 +345,34 @@ static int cmd_hash(void)
     return 0;
 }
 
+static int cmd_sound(void)
+{
+    if (open_graph())
+        return 1;
+    step_shapes();
+    static const unsigned notes[2] = {440, 880};
+    for (int i = 0; i < 2; i++) {
+        fprintf(stderr, "@@SOUND %u\n", notes[i]);
+        sound(notes[i]);
+        delay(600);
+        nosound();
+        fprintf(stderr, "@@SOUND off\n");
+        delay(400);
+    }
+    closegraph();
+    return 0;
+}
+
+static int cmd_maxsize(void)
+{
+    fprintf(stderr, "@@MAXSIZE before %d %d\n", getmaxwidth(), getmaxheight());
+    if (open_graph())
+        return 1;
+    fprintf(stderr, "@@MAXSIZE open %d %d\n", getmaxwidth(), getmaxheight());
+    closegraph();
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     int a = 1;
@@ -367,6 +404,10 @@ int main(int argc, char **argv)
         return cmd_mouse();
     if (strcmp(cmd, "echo") == 0)
         return cmd_echo();
+    if (strcmp(cmd, "sound") == 0)
+        return cmd_sound();
+    if (strcmp(cmd, "maxsize") == 0)
+        return cmd_maxsize();
     int upto = -1;
     if (strcmp(cmd, "upto") == 0) {
         /* loop draws what shapes draws */
@@ -374,7 +415,7 @@ int main(int argc, char **argv)
         if (upto < 0)
             return 2;
     } else if (strcmp(cmd, "show") != 0) {
-        fprintf(stderr, "usage: labdemo [--uid N] [--gid N] show|upto STEP|ask|crtmode|loop|hold HOW|hash|echo\n");
+        fprintf(stderr, "usage: labdemo [--uid N] [--gid N] show|upto STEP|ask|crtmode|loop|hold HOW|hash|echo|sound|maxsize\n");
         return 2;
     }
     if (open_graph())

@@ -48,12 +48,13 @@ CONFIGS = {
     "bochs": dict(
         # qemu-xhci: for the USB keyboard plugged in by hotplug-drm
         qemu=["-device", "VGA,id=vga0,xres=1280,yres=960", "-device", "qemu-xhci,id=xhci"], append="",
-        mods=["bochs", "xhci_pci", "usbhid", "hid_generic"], later=["psmouse"],
-        wait=["/dev/dri/card0", "/dev/fb0"], drm=1,
+        # sound: QEMU's PC speaker into a wav file (out/pcspk.wav), checked after power-off
+        mods=["bochs", "xhci_pci", "usbhid", "hid_generic"], later=["psmouse", "pcspkr"],
+        wait=["/dev/dri/card0", "/dev/fb0"], drm=1, sound=1,
         tests="show-auto show-drm show-drm1 show-fbdev restore-drm restore-fbdev repair-drm "
               "vt-drm vt-fbdev fallback-missing fallback-unreadable fallback-novt video-user "
               "lab-drm lab-fbdev labrestore-drm ask-drm crtmode-drm quit-drm kiosk labfallback mouse-drm mouse-fbdev "
-              "hotplug-drm syndrop-drm"),
+              "hotplug-drm syndrop-drm sound maxsize-drm maxsize-fbdev"),
     # 16 MB of video memory (QEMU's default) and a 1280x800 panel: the
     # preferred mode shows 640x480 at 1x, and the big modes leave no room
     # for a second buffer beside the console's
@@ -276,6 +277,66 @@ MOUSE_START = (320, 240)
 MOUSE_MOVES = [(40, 30), (-100, -50)]
 
 
+# sound: labdemo's notes (Hz) and how long each sounds (s)
+SOUND_NOTES = [440, 880]
+SOUND_SECONDS = 0.6
+
+
+def wav_tones(path):
+    """The tones in a wav file: [(Hz, seconds)] of each run of a square
+    wave, from its rising edges (with hysteresis about the middle of the
+    swing); a run ends where no edge comes for 20 ms."""
+    import wave
+    with open(path, "rb") as f:
+        raw = f.read()
+    with wave.open(path, "rb") as w:
+        ch, width, rate = w.getnchannels(), w.getsampwidth(), w.getframerate()
+    data = raw[raw.index(b"data") + 8:]  # also when QEMU died before the sizes were written
+    step = ch * width
+    n = len(data) // step
+    if width == 1:
+        samples = [data[i * step] - 128 for i in range(n)]
+    else:
+        samples = [int.from_bytes(data[i * step:i * step + 2], "little", signed=True) for i in range(n)]
+    if not samples or max(samples) - min(samples) < 16:
+        return rate, n, []
+    mid, amp = (max(samples) + min(samples)) / 2, (max(samples) - min(samples)) / 2
+    edges, high = [], samples[0] > mid
+    for i, v in enumerate(samples):
+        if not high and v > mid + amp / 2:
+            high = True
+            edges.append(i)
+        elif high and v < mid - amp / 2:
+            high = False
+    runs, start = [], 0
+    for k in range(1, len(edges) + 1):
+        if k == len(edges) or edges[k] - edges[k - 1] > rate // 50:
+            a, b = edges[start], edges[k - 1]
+            if k - start >= 3:
+                runs.append(((k - 1 - start) * rate / (b - a), (b - a) / rate))
+            start = k
+    return rate, n, runs
+
+
+def check_sound(path, result):
+    """sound(440)/nosound then sound(880)/nosound: two tones of about 0.6 s
+    each at their frequencies (a zero-crossing count), nothing after: a
+    nosound that did not stop the speaker would make a tone last until
+    power-off."""
+    try:
+        rate, n, runs = wav_tones(path)
+    except (OSError, ValueError, EOFError) as e:
+        result(False, "sound-wav", f"{path}: {e}")
+        return
+    desc = ", ".join(f"{hz:.1f} Hz for {s:.2f} s" for hz, s in runs)
+    result(True, "sound-wav", f"{n} frames at {rate} Hz: {desc or 'no tone'}")
+    result(len(runs) == len(SOUND_NOTES), "sound-tones", f"{len(runs)} tones, want {len(SOUND_NOTES)}: {desc}")
+    for (hz, secs), want in zip(runs, SOUND_NOTES):
+        result(abs(hz - want) < want * 0.03, f"sound-{want}-pitch", f"{hz:.1f} Hz")
+        # ends with nosound: about the delay, never until power-off (TCG's timing is loose)
+        result(SOUND_SECONDS * 0.5 < secs < SOUND_SECONDS * 2, f"sound-{want}-stops", f"{secs:.2f} s")
+
+
 # ---------------------------------------------------------------- qemu
 
 def qemu_binary(cfg):
@@ -314,6 +375,12 @@ class VM:
         append = (f"console={'ttyAMA0' if arm else 'ttyS0'} quiet loglevel=1 panic=-1 "
                   "vt.global_cursor_default=0 " + cfg["append"])
         machine = ["-machine", "virt", "-cpu", "cortex-a57"] if arm else ["-machine", "pc"]
+        if cfg.get("sound"):
+            self.wav_path = os.path.join(out, "pcspk.wav")
+            if os.path.exists(self.wav_path):
+                os.unlink(self.wav_path)
+            machine = ["-machine", "pc,pcspk-audiodev=snd0",
+                       "-audiodev", f"wav,id=snd0,path={self.wav_path}"]
         cmd = [qemu_binary(cfg)] + ["-nodefaults", "-no-user-config"] + machine + ["-accel", "tcg",
                "-m", "384", "-smp", "1", "-display", "none", "-no-reboot",
                "-kernel", kernel, "-initrd", initrd, "-append", append,
@@ -615,7 +682,7 @@ def main():
                 result(True, words[1])
             elif tag == "@@FAIL":
                 result(False, words[1] if len(words) > 1 else "?", " ".join(words[2:]))
-            elif tag in ("@@BOOTED", "@@TEST", "@@HELD", "@@REDRAWN", "@@BACKEND", "@@CRT"):
+            elif tag in ("@@BOOTED", "@@TEST", "@@HELD", "@@REDRAWN", "@@BACKEND", "@@CRT", "@@SOUND"):
                 log(f"  {line}")
                 if tag == "@@TEST":
                     cur_test = words[1]
@@ -734,6 +801,8 @@ def main():
                 break
     finally:
         vm.stop()
+    if "sound" in cfg["tests"].split():
+        check_sound(vm.wav_path, result)
     if not done:
         result(False, "guest-finished", "no @@DONE (timeout or crash; see serial.log)")
     log(f"{args.config}: {len(passed)} passed, {len(failed)} failed in {time.monotonic() - t0:.1f} s")

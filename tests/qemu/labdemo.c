@@ -23,7 +23,9 @@
  *                           <mousey>", waits with getch() (the host moves the
  *                           mouse, takes screendumps, clicks, presses a key),
  *                           then prints "@@CLICK <key> <ismouseclick> <x> <y>
- *                           <mousex> <mousey>" from getmouseclick(WM_LBUTTONDOWN)
+ *                           <mousex> <mousey>" from getmouseclick(WM_LBUTTONDOWN),
+ *                           then "@@INT33 <buttons> <x> <y> <installed> <buttons>"
+ *                           from int86(0x33) functions 3 and 0
  *   labdemo echo            draws the shapes, prints "@@ECHO <pid>" on stderr, then
  *                           "@@GOT <k>" for every getch() value until Esc (27)
  *                           (the hotplug and SYN_DROPPED tests)
@@ -304,6 +306,14 @@ static int cmd_mouse(void)
     int had = ismouseclick(WM_LBUTTONDOWN), x = -1, y = -1;
     getmouseclick(WM_LBUTTONDOWN, &x, &y);
     fprintf(stderr, "@@CLICK %d %d %d %d %d %d\n", k, had, x, y, mousex(), mousey());
+    /* the same mouse through dos.h's INT 33h, as hand-written mouse code asks */
+    union REGS r;
+    r.x.ax = 3;
+    int86(0x33, &r, &r);
+    int b = r.x.bx, ix = r.x.cx, iy = r.x.dx;
+    r.x.ax = 0;
+    int86(0x33, &r, &r);
+    fprintf(stderr, "@@INT33 %d %d %d %d %d\n", b, ix, iy, r.x.ax == 0xFFFF, r.x.bx);
     closegraph();
     return 0;
 }

@@ -796,6 +796,10 @@ def main():
                 want = f"key 13 click 1 at {mouse_at[0]},{mouse_at[1]} mouse {mouse_at[0]},{mouse_at[1]}"
                 got = f"key {k} click {had} at {cx},{cy} mouse {mx},{my}"
                 result(got == want, f"click-{cur_test}", f"got '{got}', want '{want}'")
+            elif tag == "@@INT33":
+                # function 3 after the click: released, where the click was; function 0: installed, 2 buttons
+                got, want = " ".join(words[1:6]), f"0 {mouse_at[0]} {mouse_at[1]} 1 2"
+                result(got == want, f"int33-{cur_test}", f"got '{got}', want '{want}'")
             elif tag == "@@DONE":
                 done = True
                 break

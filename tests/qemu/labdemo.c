@@ -40,8 +40,8 @@
  *                           as "@@KEY <step> <k> -1" (on a console with stdout
  *                           on the VT: printf through the DOS text layer)
  *   labdemo sound           initgraph, then Turbo C's siren in two notes:
- *                           sound(440), delay(600), nosound(), delay(400),
- *                           sound(880), delay(600), nosound(), delay(400);
+ *                           sound(440), delay(600), nosound(), delay(2000),
+ *                           sound(880), delay(600), nosound(), delay(2000);
  *                           "@@SOUND <step>" on stderr before each (the host
  *                           hears QEMU's PC speaker through a wav file)
  *   labdemo maxsize         "@@MAXSIZE before <getmaxwidth> <getmaxheight>"
@@ -367,7 +367,7 @@ static int cmd_sound(void)
         delay(600);
         nosound();
         fprintf(stderr, "@@SOUND off\n");
-        delay(400);
+        delay(2000); /* long: a tone that did not stop shows in the wav */
     }
     closegraph();
     return 0;

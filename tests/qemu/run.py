@@ -277,15 +277,19 @@ MOUSE_START = (320, 240)
 MOUSE_MOVES = [(40, 30), (-100, -50)]
 
 
-# sound: labdemo's notes (Hz) and how long each sounds (s)
+# sound: labdemo's notes (Hz), each sounding 0.6 s, then 2 s of nosound: a
+# tone longer than SOUND_MAX_SECONDS did not stop at nosound (the wav showed
+# 0.6 s and 0.98 s for the two at a load of 15; a missed nosound makes one 2.6 s or more)
 SOUND_NOTES = [440, 880]
-SOUND_SECONDS = 0.6
+SOUND_MIN_SECONDS, SOUND_MAX_SECONDS = 0.3, 1.8
 
 
 def wav_tones(path):
     """The tones in a wav file: [(Hz, seconds)] of each run of a square
     wave, from its rising edges (with hysteresis about the middle of the
-    swing); a run ends where no edge comes for 20 ms."""
+    swing); a run ends where no edge comes for 20 ms or the period changes
+    by a quarter (QEMU writes nothing while the speaker is off, so one tone
+    follows the other in the file)."""
     import wave
     with open(path, "rb") as f:
         raw = f.read()
@@ -310,7 +314,9 @@ def wav_tones(path):
             high = False
     runs, start = [], 0
     for k in range(1, len(edges) + 1):
-        if k == len(edges) or edges[k] - edges[k - 1] > rate // 50:
+        period = edges[k] - edges[k - 1] if k < len(edges) else 0
+        last = edges[k - 1] - edges[k - 2] if k >= start + 2 else period
+        if k == len(edges) or period > rate // 50 or abs(period - last) > last / 4:
             a, b = edges[start], edges[k - 1]
             if k - start >= 3:
                 runs.append(((k - 1 - start) * rate / (b - a), (b - a) / rate))
@@ -320,9 +326,9 @@ def wav_tones(path):
 
 def check_sound(path, result):
     """sound(440)/nosound then sound(880)/nosound: two tones of about 0.6 s
-    each at their frequencies (a zero-crossing count), nothing after: a
-    nosound that did not stop the speaker would make a tone last until
-    power-off."""
+    each at their frequencies (a count of rising edges), nothing after: a
+    nosound that did not stop the speaker would make a tone last on through
+    the 2 s of nosound that follow (the last one until power-off)."""
     try:
         rate, n, runs = wav_tones(path)
     except (OSError, ValueError, EOFError) as e:
@@ -333,8 +339,8 @@ def check_sound(path, result):
     result(len(runs) == len(SOUND_NOTES), "sound-tones", f"{len(runs)} tones, want {len(SOUND_NOTES)}: {desc}")
     for (hz, secs), want in zip(runs, SOUND_NOTES):
         result(abs(hz - want) < want * 0.03, f"sound-{want}-pitch", f"{hz:.1f} Hz")
-        # ends with nosound: about the delay, never until power-off (TCG's timing is loose)
-        result(SOUND_SECONDS * 0.5 < secs < SOUND_SECONDS * 2, f"sound-{want}-stops", f"{secs:.2f} s")
+        result(SOUND_MIN_SECONDS < secs < SOUND_MAX_SECONDS, f"sound-{want}-stops",
+               f"{secs:.2f} s, want {SOUND_MIN_SECONDS}..{SOUND_MAX_SECONDS}")
 
 
 # ---------------------------------------------------------------- qemu

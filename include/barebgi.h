@@ -48,7 +48,8 @@ const char *bgi_backend_name(void);
 int bgi_display_size(int *w, int *h);
 /* bgi_clock_ms - milliseconds of (virtual, on the memory backend) time since initgraph. */
 unsigned long bgi_clock_ms(void);
-/* bgi_input_script - queues keys as BGI_INPUT does (same syntax). Returns 0 or -EINVAL. */
+/* bgi_input_script - queues keys as BGI_INPUT does (same syntax). Returns 0, -EINVAL, or
+ * -ENOTSUP for mouse events (they need BGI_INPUT's pacing, see README). */
 int bgi_input_script(const char *script);
 /* bgi_visual_rgb - the visible page as 0x00RRGGBB, w*h values, row-major, into
  * out (at least w*h entries). Returns 0 or -ENODEV. For tests and snapshots. */

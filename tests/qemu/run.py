@@ -278,10 +278,12 @@ MOUSE_MOVES = [(40, 30), (-100, -50)]
 
 
 # sound: labdemo's notes (Hz), each sounding 0.6 s, then 2 s of nosound: a
-# tone longer than SOUND_MAX_SECONDS did not stop at nosound (the wav showed
-# 0.6 s and 0.98 s for the two at a load of 15; a missed nosound makes one 2.6 s or more)
+# tone longer than SOUND_MAX_SECONDS did not stop at nosound. At a load of
+# 15 the wav showed 0.94-1.32 s for the first (the first delay presents the
+# drawing before it sleeps, slow under TCG) and 0.59 s for the second; a
+# missed nosound made the first 3.43 s.
 SOUND_NOTES = [440, 880]
-SOUND_MIN_SECONDS, SOUND_MAX_SECONDS = 0.3, 1.8
+SOUND_MIN_SECONDS, SOUND_MAX_SECONDS = 0.3, 2.2
 
 
 def wav_tones(path):

@@ -760,15 +760,27 @@ def main():
             elif tag == "@@SHOT":
                 name, backend, fmt, geo, scale, ox, oy = words[1:8]
                 path = os.path.join(out, name + ".ppm")
-                if not vm.screendump(path):
-                    vm.send("ack\n")
-                    result(False, f"shot-{name}", "screendump never settled")
-                    continue
-                vm.send("ack\n")
                 if backend != "-":
                     fmt_of[name.split("-")[0]] = fmt
-                check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result,
-                           fmt_of, args.config)
+                # The program presented before saying so, but DRM's fbdev
+                # emulation flushes from a kernel worker: under TCG on a
+                # loaded machine two equal dumps in a row can still be the
+                # frame before. Judge again for a few seconds before failing.
+                verdicts, settled = [], False
+                for _ in range(8):
+                    if vm.screendump(path):
+                        settled, verdicts = True, []
+                        check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect,
+                                   lambda ok, n, m="": verdicts.append((ok, n, m)),
+                                   fmt_of, args.config)
+                        if all(v[0] for v in verdicts):
+                            break
+                    time.sleep(0.5)
+                vm.send("ack\n")
+                if not settled:
+                    result(False, f"shot-{name}", "screendump never settled")
+                for v in verdicts:
+                    result(*v)
             elif tag == "@@MOUSE":
                 # the cursor follows mouse_move (shown while the program waits in
                 # getch), the old place shows the page again; then a click

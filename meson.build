@@ -146,5 +146,7 @@ subdir('src/app')
 subdir('systemd')
 subdir('docs/man')
 
-# ---- tests and benchmarks ----
-subdir('tests')
+# ---- tests and benchmarks (-Dtests=false: a package build that runs none) ----
+if get_option('tests')
+  subdir('tests')
+endif

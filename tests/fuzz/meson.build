@@ -38,9 +38,10 @@ foreach name, src : fuzz_targets
       dependencies : deps,
       c_args : ['-fsanitize=fuzzer'],
       link_args : ['-fsanitize=fuzzer'])
-    # BGI_FUZZ_SECONDS (default 60) bounds each run; any finding fails it
+    # BGI_FUZZ_SECONDS (default 60) bounds each run; any finding fails it.
+    # One libFuzzer process each: run.sh runs two at a time on 2 cores.
     test('fuzz-' + name, fuzz_runner, args : [exe, corpus] + fuzz_seed_dirs.get(name, []),
-      env : fuzz_env, suite : 'fuzz', timeout : 0, is_parallel : false)
+      env : fuzz_env, suite : 'fuzz', timeout : 0)
   else
     # every build: the seeds (and findings kept as seeds) replayed once
     exe = executable('fuzz-replay-' + name, src, 'replay.c',

@@ -57,11 +57,12 @@ def on_xterm():
                   (size + (len(screens),)))
             tag = "kiosk-" + geo
             cmd, err, modes = x.shell_cmd(tag, BGILAB + " kiosk")
-            p = x.start(["xterm", "-ti", "vt340", "-geometry", geo + "+0+0", "-fn", "fixed", "+sb",
-                         "-bg", "black", "-fg", "white", "-b", "0", "-xrm",
-                         "XTerm*internalBorder: 0", "-e", "sh", "-c", cmd])
-            win = x.window("xterm")
-            check(win is not None, "%s: the window" % tag)
+            p, win = x.start_window(["xterm", "-ti", "vt340", "-geometry", geo + "+0+0", "-fn",
+                                     "fixed", "+sb", "-bg", "black", "-fg", "white", "-b", "0",
+                                     "-xrm", "XTerm*internalBorder: 0", "-e", "sh", "-c", cmd],
+                                    "xterm")
+            if not check(win is not None, "%s: the window" % tag):
+                continue
             check(xt.wait(lambda: "sixel mode" in xt.read(err), 60), "%s: sixel mode: %r" %
                   (tag, xt.read(err)))
             for k, (name, key) in enumerate(KIOSK):
@@ -80,10 +81,11 @@ def on_xterm():
                                  keys="{home}{right}{right}q")
         check(first != ref, "run dda-line: Home Right Right changes the memory backend's picture")
         cmd, err, modes = x.shell_cmd("run", BGILAB + " run dda-line")
-        p = x.start(["xterm", "-ti", "vt340", "-geometry", "120x45+0+0", "-fn", "fixed", "+sb",
-                     "-bg", "black", "-fg", "white", "-b", "0", "-xrm", "XTerm*internalBorder: 0",
-                     "-e", "sh", "-c", cmd])
-        win = x.window("xterm")
+        p, win = x.start_window(["xterm", "-ti", "vt340", "-geometry", "120x45+0+0", "-fn", "fixed",
+                                 "+sb", "-bg", "black", "-fg", "white", "-b", "0", "-xrm",
+                                 "XTerm*internalBorder: 0", "-e", "sh", "-c", cmd], "xterm")
+        if not check(win is not None, "run dda-line: the window"):
+            return
         # bgilab keeps the display's notice to itself unless opening fails: the picture says it
         bad, off, img = x.match(win, "run-dda-line-0", first, 40, 43, SIXEL_TOL, timeout=60)
         check(bad == 0, "run dda-line: the first screen is the memory backend's (%s pixels differ, "

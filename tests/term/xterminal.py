@@ -211,6 +211,21 @@ class X:
                "PS1='$ ' exec sh" % (self.tmp, env, program, err, self.tmp, MODES_QUERY, modes))
         return cmd, err, modes
 
+    def start_window(self, argv, cls, tries=2, timeout=30):
+        """Starts a terminal and waits for its window: (Popen, window id).
+        A terminal whose window never appears (seen once in CI, beside a
+        suite's compiles) is said with its stderr and started again."""
+        for attempt in range(tries):
+            p = self.start(argv)
+            win = self.window(cls, timeout)
+            if win is not None:
+                return p, win
+            err = read(os.path.join(self.tmp, "terminal.err"))
+            print("note: %s's window did not appear in %d s (attempt %d; exit %s; stderr %r)"
+                  % (argv[0], timeout, attempt + 1, p.poll(), err[-2000:]), flush=True)
+            self.stop(p)
+        return p, None
+
     def window(self, cls, timeout=30):
         """The newest window of class cls."""
         found = []

@@ -115,6 +115,10 @@ def on_tmux():
         return subprocess.run(["tmux", "-L", sock, "-f", "/dev/null"] + list(args),
                               capture_output=True, text=True).stdout
 
+    def tmux_status(*args):
+        return subprocess.run(["tmux", "-L", sock, "-f", "/dev/null"] + list(args),
+                              capture_output=True).returncode
+
     def cells():
         return tmuxcells.parse(tmux("capture-pane", "-e", "-N", "-p", "-t", "s"))
 
@@ -155,10 +159,18 @@ def on_tmux():
             screens = memory_kiosk(size, tmp)
             tag = "tmux %dx%d" % (cols, rows)
             err = os.path.join(tmp, "err-%d" % cols)
+            # kill-server returns before the old server is gone: a new-session
+            # sent at once can reach the dying server and make no session
+            # (the second size failed so in a loaded CI run); wait, check, retry.
             tmux("kill-server")
-            tmux("new-session", "-d", "-s", "s", "-x", str(cols), "-y", str(rows),
-                 "env BGI_BACKEND=term COLORTERM=truecolor %s kiosk 2>%s; echo EXITED $?; exec sh"
-                 % (BGILAB, err))
+            xt.wait(lambda: tmux_status("has-session") != 0, 10)
+            for attempt in range(3):
+                tmux("new-session", "-d", "-s", "s", "-x", str(cols), "-y", str(rows),
+                     "env BGI_BACKEND=term COLORTERM=truecolor %s kiosk 2>%s; echo EXITED $?; "
+                     "exec sh" % (BGILAB, err))
+                if xt.wait(lambda: tmux_status("has-session", "-t", "s") == 0, 10):
+                    break
+                print("note: tmux made no session (attempt %d)" % (attempt + 1), flush=True)
             tmux("set-option", "-t", "s", "window-size", "manual")
             for k, (name, key) in enumerate(KIOSK):
                 res = [None]

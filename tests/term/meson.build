@@ -19,18 +19,21 @@ if chafa_dep.found() and python3.found()
     timeout : 240)
 endif
 # real X terminals under Xvfb (realterm.py, on xterminal.py): xterm and mlterm
-# in sixel, kitty in its graphics protocol, mlterm in iTerm2 images
+# in sixel, kitty in its graphics protocol, mlterm in iTerm2 images. These and
+# the lab and mouse ones run alone (is_parallel false): beside the corpus's
+# compiles a second terminal start in one test failed now and then (a clean-clone
+# CI run and two reruns: lab-xterm, lab-tmux, mlterm), cause not yet found.
 if chafa_dep.found() and python3.found()
   foreach t : ['xterm', 'kitty', 'mlterm', 'mlterm-iterm']
     test('term-' + t, python3, args : [files('realterm.py'), t, term_scene], suite : 'term',
-      timeout : 300)
+      timeout : 300, is_parallel : false)
   endforeach
   # bgilab's kiosk (two window sizes) and run view, in xterm (sixel) and tmux (symbols)
   foreach where : ['xterm', 'tmux']
     test('term-lab-' + where, python3, args : [files('labterm.py'), bgilab, where],
-      suite : 'term', timeout : 600)
+      suite : 'term', timeout : 600, is_parallel : false)
   endforeach
   # the mouse: xdotool clicks -> the WinBGIm calls, xterm's pixel and mlterm's cell reports
   test('term-mouse', python3, args : [files('mouseterm.py'), term_scene], suite : 'term',
-    timeout : 400)
+    timeout : 400, is_parallel : false)
 endif

@@ -47,6 +47,13 @@ def memory_kiosk(size, tmp):
 
 # ---------------------------------------------------------------- xterm
 
+def xterm_argv(geo, cmd):
+    """xterm in sixel mode (vt340), geo cells at 0,0, no border or scroll bar, running cmd."""
+    return ["xterm", "-ti", "vt340", "-geometry", geo + "+0+0", "-fn", "fixed", "+sb", "-bg",
+            "black", "-fg", "white", "-b", "0", "-xrm", "XTerm*internalBorder: 0", "-e", "sh",
+            "-c", cmd]
+
+
 def on_xterm():
     xt.need("xterm", "Xvfb", "xdotool", "xwd")
     x = xt.X(check, size="1100x900", tag="labterm-xterm")
@@ -57,10 +64,7 @@ def on_xterm():
                   (size + (len(screens),)))
             tag = "kiosk-" + geo
             cmd, err, modes = x.shell_cmd(tag, BGILAB + " kiosk")
-            p, win = x.start_window(["xterm", "-ti", "vt340", "-geometry", geo + "+0+0", "-fn",
-                                     "fixed", "+sb", "-bg", "black", "-fg", "white", "-b", "0",
-                                     "-xrm", "XTerm*internalBorder: 0", "-e", "sh", "-c", cmd],
-                                    "xterm")
+            p, win = x.start_window(xterm_argv(geo, cmd), "xterm")
             if not check(win is not None, "%s: the window" % tag):
                 continue
             check(xt.wait(lambda: "sixel mode" in xt.read(err), 60), "%s: sixel mode: %r" %
@@ -81,9 +85,7 @@ def on_xterm():
                                  keys="{home}{right}{right}q")
         check(first != ref, "run dda-line: Home Right Right changes the memory backend's picture")
         cmd, err, modes = x.shell_cmd("run", BGILAB + " run dda-line")
-        p, win = x.start_window(["xterm", "-ti", "vt340", "-geometry", "120x45+0+0", "-fn", "fixed",
-                                 "+sb", "-bg", "black", "-fg", "white", "-b", "0", "-xrm",
-                                 "XTerm*internalBorder: 0", "-e", "sh", "-c", cmd], "xterm")
+        p, win = x.start_window(xterm_argv("120x45", cmd), "xterm")
         if not check(win is not None, "run dda-line: the window"):
             return
         # bgilab keeps the display's notice to itself unless opening fails: the picture says it

@@ -24,7 +24,7 @@ mkdir "$out/src"
 list | (cd "$src" && tar -cf - -T -) | tar -xf - -C "$out/src"
 t0=$(date +%s)
 # the suite ran already in this build: nocheck (debian/rules runs the quick suites otherwise)
-if ! (cd "$out/src" && DEB_BUILD_OPTIONS="nocheck parallel=2" dpkg-buildpackage -us -uc -b) >"$out/dpkg-buildpackage.log" 2>&1; then
+if ! (cd "$out/src" && DEB_BUILD_OPTIONS="nocheck noautodbgsym parallel=2" dpkg-buildpackage -us -uc -b) >"$out/dpkg-buildpackage.log" 2>&1; then
     tail -40 "$out/dpkg-buildpackage.log" >&2
     echo "FAIL: dpkg-buildpackage (all of it in $out/dpkg-buildpackage.log)" >&2
     exit 1

@@ -19,10 +19,10 @@ cp /etc/group /tmp/group.before
 cp /etc/gshadow /tmp/gshadow.before
 
 # as the README says (everything they depend on is in the chroot already)
-(cd /tmp/debs && apt-get install -y -q ./libbarebgi0_*.deb ./libbarebgi-dev_*.deb ./bgilab_*.deb) \
+(cd /tmp/debs && apt-get install -y -q ./libbarebgi0_*.deb ./libbarebgi-dev_*.deb ./bgilab_*.deb ./bgicc_*.deb) \
     >/tmp/apt.log 2>&1 || { cat /tmp/apt.log; bad "apt install ./*.deb"; }
-dpkg-query -W -f='${Status}\n' libbarebgi0 libbarebgi-dev bgilab | grep -c '^install ok installed$' | grep -qx 3 &&
-    ok "apt install ./libbarebgi0_*.deb ./libbarebgi-dev_*.deb ./bgilab_*.deb" || bad "not all three installed"
+dpkg-query -W -f='${Status}\n' libbarebgi0 libbarebgi-dev bgilab bgicc | grep -c '^install ok installed$' | grep -qx 4 &&
+    ok "apt install ./libbarebgi0_*.deb ./libbarebgi-dev_*.deb ./bgilab_*.deb ./bgicc_*.deb" || bad "not all four installed"
 
 # the user, from the sysusers file, at install
 line=$(getent passwd bgilab || true)
@@ -65,6 +65,28 @@ cc -static /tmp/prog.c $(pkg-config --static --cflags --libs barebgi) -o /tmp/pr
     BGI_BACKEND=memory BGI_INPUT='x' /tmp/prog-static </dev/null && ok "static link through pkg-config --static" ||
     { head -5 /tmp/cc.log; echo "note: static link failed (see above)"; }
 
+# a Turbo C program, unchanged (void main, the DOS drive path), through bgicc -r
+cat >/tmp/tc.c <<'C'
+#include <graphics.h>
+#include <conio.h>
+#include <stdio.h>
+void main()
+{
+    int gd = DETECT, gm, c;
+    initgraph(&gd, &gm, "C:\\TC\\BGI");
+    line(0, 0, 100, 100);
+    c = getpixel(50, 50);
+    getch();
+    closegraph();
+    printf("pixel %d\n", c);
+}
+C
+out=$(cd /tmp && BGI_BACKEND=memory BGI_INPUT=x bgicc -r tc.c </dev/null 2>/tmp/bgicc.log)
+[ "$out" = "pixel 15" ] && [ -x /tmp/tc ] && ok "bgicc -r tc.c (a Turbo C program: void main, C:\\TC\\BGI): '$out'" ||
+    { cat /tmp/bgicc.log; bad "bgicc -r tc.c said '$out'"; }
+[ -f /usr/share/man/man1/bgicc.1.gz ] && ok "bgicc(1)" || bad "bgicc(1) missing"
+rm -f /tmp/tc /tmp/tc.c
+
 # bgilab
 bgilab list | grep -q 'bresenham-line' && ok "bgilab list" || bad "bgilab list"
 BGI_BACKEND=memory bgilab run midpoint-circle --out /tmp/c.png && [ -s /tmp/c.png ] && ok "bgilab run midpoint-circle --out" ||
@@ -86,7 +108,7 @@ bgilab-kiosk-enable --disable tty1 >/tmp/en.log 2>&1 && [ ! -e /etc/systemd/syst
 # enabled at purge time: the purge must take that away too
 bgilab-kiosk-enable tty2 >/dev/null 2>&1
 
-apt-get purge -y -q bgilab libbarebgi-dev libbarebgi0 >/tmp/apt.log 2>&1 || { cat /tmp/apt.log; bad "apt purge"; }
+apt-get purge -y -q bgicc bgilab libbarebgi-dev libbarebgi0 >/tmp/apt.log 2>&1 || { cat /tmp/apt.log; bad "apt purge"; }
 rm -f /tmp/prog /tmp/prog-static
 state >/tmp/after
 if diff /tmp/before /tmp/after >/tmp/diff; then

@@ -10,6 +10,8 @@ from screendumps against the memory backend's rendering of the same keys.
 Exit 0 passed, 1 failed, 77 skipped (not root, no mmdebstrap/qemu/kernel).
 """
 import argparse
+import hashlib
+import inspect
 import os
 import shutil
 import subprocess
@@ -23,8 +25,9 @@ SKIP = 77
 # the kernel modules the image needs beyond what is built in: bochs (DRM),
 # the USB keyboard that is unplugged and plugged (xhci, usbhid), evdev
 MODULES = ["bochs", "xhci_pci", "usbhid", "hid_generic", "evdev"]
-PACKAGES = ["systemd", "systemd-sysv", "udev", "kmod", "libdrm2", "libevdev2", "libpng16-16",
-            "hershey-fonts-data"]
+# base.sh's packages for the package test's compiling, taken away here
+DEV_PACKAGES = ["gcc", "libc6-dev", "pkg-config", "libdrm-dev", "libevdev-dev", "libpng-dev", "libchafa-dev",
+                "libglib2.0-dev"]
 
 TEST_UNIT = """[Unit]
 Description=barebgi test harness: a root shell on ttyS0 for the QEMU test (not in the package)
@@ -53,47 +56,78 @@ def log(*a):
     print(*a, flush=True)
 
 
-def build_image(out, debs, kdir, kver, cache):
-    """The system as a directory (mmdebstrap, root mode), then a cpio of it."""
+def cpu():
+    """CPU seconds used so far by this test and what it waited for (qemu,
+    mmdebstrap, dpkg): on a shared machine a better measure of what a phase
+    costs than the wall clock, which counts the others' load."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
+def image_stamp(base, debs, kver):
+    """What the image is made of: the base system, our packages, the test's
+    units, the kernel, and this function and build_image themselves."""
+    h = hashlib.sha256()
+    with open(os.path.join(base, ".stamp"), "rb") as f:
+        h.update(f.read())
+    for d in debs:
+        with open(d, "rb") as f:
+            h.update(hashlib.sha256(f.read()).digest())
+    for part in (TEST_UNIT, TEST_SHELL, " ".join(MODULES), " ".join(DEV_PACKAGES), kver,
+                 inspect.getsource(image_stamp), inspect.getsource(build_image)):
+        h.update(part.encode())
+    return h.hexdigest()
+
+
+def build_image(out, base, debs, kdir, kver, in_root):
+    """base.sh's system with our packages installed and the kiosk enabled
+    (as an admin does it), the compiler side taken away, the kernel's
+    modules; a cpio of it. Made again only when what it is made of changed
+    (image_stamp), so that one run makes it once."""
+    img = os.path.join(out, "image.cpio")
+    stamp = image_stamp(base, debs, kver)
+    stamp_file = os.path.join(out, "image.stamp")
+    if os.path.exists(img) and os.path.exists(stamp_file) and open(stamp_file).read() == stamp:
+        log(f"image: {img} is made of the same things already")
+        return img
+    for f in (img, stamp_file):
+        if os.path.exists(f):
+            os.unlink(f)
     root = os.path.join(out, "root")
     if os.path.exists(root):
         subprocess.run(["rm", "-rf", root], check=True)
-    arch = os.path.join(cache, "apt-archives")
-    os.makedirs(arch, exist_ok=True)
-    hooks = os.path.join(out, "hooks")
-    os.makedirs(hooks, exist_ok=True)
-    with open(os.path.join(hooks, "barebgi-test.service"), "w") as f:
-        f.write(TEST_UNIT)
-    with open(os.path.join(hooks, "barebgi-test-shell"), "w") as f:
-        f.write(TEST_SHELL)
+    os.makedirs(root)
     t0 = time.monotonic()
-    cmd = ["mmdebstrap", "--variant=minbase", "--mode=root", "--quiet",
-           "--include=" + ",".join(PACKAGES),
-           "--dpkgopt=path-exclude=/usr/share/doc/*", "--dpkgopt=path-exclude=/usr/share/man/*",
-           "--dpkgopt=path-exclude=/usr/share/locale/*", "--skip=essential/unlink",
-           '--setup-hook=mkdir -p "$1"/var/cache/apt/archives/',
-           f"--setup-hook=sync-in {arch} /var/cache/apt/archives/",
-           f"--customize-hook=sync-out /var/cache/apt/archives {arch}",
-           '--customize-hook=mkdir -p "$1"/tmp/debs',
-           f"--customize-hook=copy-in {' '.join(debs)} /tmp/debs",
-           '--customize-hook=chroot "$1" sh -c "apt-get install -y -q /tmp/debs/*.deb && rm -rf /tmp/debs"',
-           # what an admin does: one command
-           '--customize-hook=chroot "$1" bgilab-kiosk-enable tty1',
-           f"--customize-hook=copy-in {hooks}/barebgi-test.service /etc/systemd/system",
-           f"--customize-hook=copy-in {hooks}/barebgi-test-shell /usr/local/lib",
-           '--customize-hook=chroot "$1" systemctl enable barebgi-test.service',
-           # the serial port is the test's (run.VM boots with console=ttyS0)
-           '--customize-hook=chroot "$1" systemctl mask serial-getty@ttyS0.service',
-           '--customize-hook=echo barebgi-kiosk > "$1"/etc/hostname',
-           # the kernel runs /init from the initramfs: systemd itself
-           '--customize-hook=ln -s /lib/systemd/systemd "$1"/init',
-           "bookworm", root]
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    with open(os.path.join(out, "mmdebstrap.log"), "w") as f:
-        f.write(p.stdout)
-    if p.returncode != 0:
-        log(p.stdout[-3000:])
-        raise RuntimeError("mmdebstrap failed (mmdebstrap.log)")
+    subprocess.run(["tar", "-xf", os.path.join(base, "base.tar"), "-C", root], check=True)
+    os.makedirs(os.path.join(root, "tmp", "debs"))
+    for d in debs:
+        shutil.copy(d, os.path.join(root, "tmp", "debs"))
+    with open(os.path.join(root, "etc", "systemd", "system", "barebgi-test.service"), "w") as f:
+        f.write(TEST_UNIT)
+    os.makedirs(os.path.join(root, "usr", "local", "lib"), exist_ok=True)
+    with open(os.path.join(root, "usr", "local", "lib", "barebgi-test-shell"), "w") as f:
+        f.write(TEST_SHELL)
+    steps = [
+        "apt-get install -y -q /tmp/debs/*.deb && rm -rf /tmp/debs",
+        # the package test's compiler side: not on a kiosk
+        "apt-get purge -y -q --autoremove " + " ".join(DEV_PACKAGES),
+        # what an admin does: one command
+        "bgilab-kiosk-enable tty1",
+        "systemctl enable barebgi-test.service",
+        # the serial port is the test's (run.VM boots with console=ttyS0)
+        "systemctl mask serial-getty@ttyS0.service",
+        "echo barebgi-kiosk > /etc/hostname",
+        # the kernel runs /init from the initramfs: systemd itself
+        "ln -s /lib/systemd/systemd /init",
+    ]
+    with open(os.path.join(out, "image.log"), "w") as lf:
+        for step in steps:
+            lf.write(f"# {step}\n")
+            lf.flush()
+            p = subprocess.run(["sh", in_root, root, "sh", "-c", step], stdout=lf, stderr=subprocess.STDOUT,
+                               env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"))
+            if p.returncode != 0:
+                raise RuntimeError(f"image: '{step}' failed (image.log)")
     t1 = time.monotonic()
     # Debian's kernel modules we need, where modprobe looks, indexed by depmod
     idx = run.module_index(os.path.join(kdir, "lib", "modules", kver))
@@ -107,14 +141,16 @@ def build_image(out, debs, kdir, kver, cache):
         if os.path.exists(os.path.join(src_mdir, f)):
             shutil.copy(os.path.join(src_mdir, f), mdir)
     subprocess.run(["depmod", "-b", root, kver], check=True)
-    img = os.path.join(out, "image.cpio")
     files = subprocess.run(["find", ".", "-mindepth", "1", "-xdev"], cwd=root, stdout=subprocess.PIPE,
                            check=True).stdout
-    with open(img, "wb") as f:
+    with open(img + ".part", "wb") as f:
         subprocess.run(["cpio", "-o", "-H", "newc", "--quiet"], cwd=root, input=files, stdout=f, check=True)
+    os.replace(img + ".part", img)
     subprocess.run(["rm", "-rf", root], check=True)
-    log(f"image: mmdebstrap {t1 - t0:.0f} s, modules and cpio {time.monotonic() - t1:.0f} s, "
-        f"{os.path.getsize(img) // (1 << 20)} MiB")
+    with open(stamp_file, "w") as f:
+        f.write(stamp)
+    log(f"image: unpacking the base, installing and enabling {t1 - t0:.0f} s, modules and cpio "
+        f"{time.monotonic() - t1:.0f} s, {os.path.getsize(img) // (1 << 20)} MiB")
     return img
 
 
@@ -148,13 +184,16 @@ def main():
     ap.add_argument("--src", required=True)
     ap.add_argument("--debs", required=True, help="build-debs.sh's output directory")
     ap.add_argument("--build-debs", required=True)
+    ap.add_argument("--base", required=True, help="base.sh's output directory")
+    ap.add_argument("--base-sh", required=True)
+    ap.add_argument("--in-root", required=True)
     ap.add_argument("--bgilab", required=True, help="the build's bgilab, for the expected screens")
     ap.add_argument("--fetch", required=True)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     if os.geteuid() != 0:
         run.skip("mmdebstrap's root mode (the image's device nodes and owners) needs root")
-    for tool in ("mmdebstrap", "cpio", "depmod", os.environ.get("BAREBGI_QEMU", "qemu-system-x86_64")):
+    for tool in ("mmdebstrap", "cpio", "depmod", "unshare", os.environ.get("BAREBGI_QEMU", "qemu-system-x86_64")):
         if not shutil.which(tool):
             run.skip(f"{tool} not installed")
     out = os.path.abspath(args.out)
@@ -163,98 +202,126 @@ def main():
         if f.endswith(".ppm") or f.endswith(".png"):
             os.unlink(os.path.join(out, f))
     cache = run.cache_dir()
-    kernel, moddir = run.fetch_kernel(args.fetch, cache)
+    kernel, moddir = run.fetch_kernel(args.fetch, cache, "amd64")
     kdir = os.path.dirname(os.path.dirname(os.path.dirname(moddir)))
     kver = os.path.basename(moddir)
 
-    t0 = time.monotonic()
+    t0, c0 = time.monotonic(), cpu()
     r = subprocess.run(["sh", args.build_debs, args.src, args.debs])
     if r.returncode != 0:
         return r.returncode
+    # a kiosk has the library and bgilab, not the development packages
     debs = sorted(os.path.join(args.debs, f) for f in os.listdir(args.debs)
-                  if f.endswith(".deb") and "dbgsym" not in f and not f.startswith("libbarebgi-dev"))
-    t1 = time.monotonic()
-    img = build_image(out, debs, kdir, kver, cache)
-    t2 = time.monotonic()
+                  if f.endswith(".deb") and f.split("_")[0] in ("libbarebgi0", "bgilab"))
+    r = subprocess.run(["sh", args.base_sh, args.base])
+    if r.returncode != 0:
+        return r.returncode
+    t1, c1 = time.monotonic(), cpu()
+    img = build_image(out, args.base, debs, kdir, kver, args.in_root)
+    t2, c2 = time.monotonic(), cpu()
 
     # the screens the kiosk must show, from the memory backend, same keys
     keys = [("menu", "down", "{down}"), ("menu-down", "ret", "\r"), ("form", "ret", "\r"),
             ("view", "esc", "\x1b"), ("form-back", "esc", "\x1b"), ("menu-back", None, "")]
     exp = os.path.join(out, "expect")
 
-    def render_expected(size):
-        """The kiosk fills the panel: rendered at the screendump's size."""
-        shutil.rmtree(exp, ignore_errors=True)
-        os.makedirs(exp)
-        subprocess.run([args.bgilab, "kiosk", "--config", os.path.join(args.src, "systemd", "kiosk.conf"),
-                        "--snapshot-dir", exp], stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                       env=dict(os.environ, BGI_BACKEND="memory", BGI_SIZE="%dx%d" % size,
-                                BGI_INPUT="".join(k[2] for k in keys) + "\x1b"), check=False)
+    def expected(k, size):
+        """The kiosk fills the panel: rendered at the screendump's size (the
+        mode a start of the kiosk chooses: each size once)."""
+        d = os.path.join(exp, "%dx%d" % size)
+        if not os.path.isdir(d):
+            os.makedirs(d)
+            subprocess.run([args.bgilab, "kiosk", "--config", os.path.join(args.src, "systemd", "kiosk.conf"),
+                            "--snapshot-dir", d], stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                           env=dict(os.environ, BGI_BACKEND="memory", BGI_SIZE="%dx%d" % size,
+                                    BGI_INPUT="".join(k[2] for k in keys) + "\x1b"), check=False)
+        return os.path.join(d, f"{k:04d}.ppm")
+    shutil.rmtree(exp, ignore_errors=True)
 
     cfg = {"append": "systemd.show_status=0 rootfstype=tmpfs",
            "qemu": ["-m", "1024", "-device", "VGA,id=vga0", "-device", "qemu-xhci,id=xhci",
                     "-device", "usb-kbd,id=kbd1,bus=xhci.0,display=vga0"]}
-    passed, failed = [], []
-
-    def result(ok, name, msg=""):
-        (passed if ok else failed).append(name)
-        log(f"{'PASS' if ok else 'FAIL'}: {name}{': ' + msg if msg else ''}")
-        return ok
-
+    check = run.Checks("kiosk-boot")
     vm = run.VM(out, kernel, img, cfg)
     sh = Shell(vm)
+    boot_s = boot_cpu = 0
     try:
         # the shell comes after the kiosk's unit started; under TCG a cold
         # boot of systemd takes a minute or two
-        if not result(sh.wait_ready(600), "booted", f"{time.monotonic() - vm.t0:.0f} s to the test shell"):
+        if not check(sh.wait_ready(600), "booted", f"{time.monotonic() - vm.t0:.0f} s to the test shell"):
             raise RuntimeError("the system never came up (serial.log, qemu.log)")
         boot_s = time.monotonic() - vm.t0
+        with open(f"/proc/{vm.proc.pid}/stat") as f:
+            st = f.read().rsplit(")", 1)[1].split()
+        boot_cpu = (int(st[11]) + int(st[12])) / os.sysconf("SC_CLK_TCK")
+        log(f"booted: {boot_s:.0f} s, qemu's CPU {boot_cpu:.0f} s")
+        unit = "bgilab-kiosk@tty1"
 
-        def state(unit):
-            return sh.run(f"systemctl is-active {unit}")[1].strip().splitlines()[-1:] or ["?"]
+        def last(cmd, timeout=60):
+            o = sh.run(cmd, timeout)[1].strip().splitlines()
+            return o[-1].strip() if o else ""
 
-        def wait_state(unit, want, timeout):
+        def prop(name, u=unit):
+            return last(f"systemctl show -P {name} {u}")
+
+        def wait_for(pred, timeout, pause=1.0):
+            """pred() -> (done, value); polled until done or timeout."""
             end = time.monotonic() + timeout
-            while time.monotonic() < end:
-                s = state(unit)[0]
-                if s == want:
-                    return True, s
-                time.sleep(1)
-            return False, s
+            while True:
+                done, v = pred()
+                if done or time.monotonic() > end:
+                    return done, v
+                time.sleep(pause)
 
-        def main_pid():
-            rc, o = sh.run("systemctl show -p MainPID --value bgilab-kiosk@tty1")
-            return o.strip().splitlines()[-1] if o.strip() else "0"
+        def wait_state(u, want, timeout):
+            return wait_for(lambda: (lambda s: (s == want, s))(last(f"systemctl is-active {u}")), timeout)
+
+        def gettys_on_tty1():
+            # agetty's command line names its tty "-" (its stdin), so look at
+            # the stdin of every agetty; and the units that would run one there
+            o = sh.run("for p in $(grep -lx agetty /proc/[0-9]*/comm 2>/dev/null); do "
+                       "readlink ${p%comm}fd/0; done | grep -c '^/dev/tty1$'; "
+                       "systemctl is-active getty@tty1 autovt@tty1 | tr '\\n' ' '")[1].split()
+            return o
+
+        def no_getty(name):
+            o = gettys_on_tty1()
+            check(o[:1] == ["0"] and "active" not in o[1:], name,
+                  f"agettys on tty1: {o[:1]}, getty@tty1 and autovt@tty1: {o[1:]}")
 
         def screen(k, name=None, timeout=60):
             name = name or f"kiosk-{k}-{keys[k][0]}"
             path = os.path.join(out, name + ".ppm")
-            ok, msg = False, "no screendump"
-            end = time.monotonic() + timeout
-            while time.monotonic() < end:
-                if vm.screendump(path):
-                    if not os.path.isdir(exp):
-                        w, h, _ = run.read_ppm(path)
-                        render_expected((w, h))
-                    ok, msg = run.compare(os.path.join(exp, f"{k:04d}.ppm"), path, "XRGB8888")
-                    if ok:
-                        break
-                time.sleep(1)
+            ok, msg = run.screen_until(vm, path, lambda size: expected(k, size), "XRGB8888", timeout, 1.0)
             subprocess.run(["convert", path, os.path.join(out, name + ".png")], check=False,
                            stderr=subprocess.DEVNULL)
-            return result(ok, f"screen-{name}", msg)
+            return check(ok, f"screen-{name}", msg)
 
-        ok, s = wait_state("bgilab-kiosk@tty1", "active", 120)
-        result(ok, "kiosk-active", s)
-        # agetty names its tty "-" (its stdin): count those whose stdin is tty1
-        getty_tty1 = ("for p in $(grep -l agetty /proc/[0-9]*/comm 2>/dev/null); do "
-                      "readlink ${p%comm}fd/0; done | grep -c '^/dev/tty1$' || true")
-        rc, o = sh.run("cat /sys/class/tty/tty0/active; echo gettys=$(" + getty_tty1 + ")")
-        result("tty1" in o and "gettys=0" in o, "tty1-shown-no-getty-on-it", o.replace("\n", " "))
-        result(state("getty@tty1")[0] != "active", "getty-tty1-stopped")
-        rc, o = sh.run("ps -o user= -p $(systemctl show -p MainPID --value bgilab-kiosk@tty1) 2>/dev/null || "
-                       "awk '/^Uid:/ {print $2}' /proc/$(systemctl show -p MainPID --value bgilab-kiosk@tty1)/status")
-        result(o.strip().splitlines()[-1:] != ["0"], "kiosk-not-root", o.strip())
+        def restarted(old_pid, name, timeout=90):
+            """A new main process, started RestartSec (2 s) after the old one
+            ended by the guest's own clock (systemd's timestamps)."""
+            ok, pid = wait_for(lambda: (lambda p: (p not in ("", "0", old_pid) and
+                                                  last(f"systemctl is-active {unit}") == "active", p))(
+                prop("MainPID")), timeout, 0.5)
+            # left active when the old process ended, active again when the new one started
+            ended = prop("ActiveExitTimestampMonotonic")
+            began = prop("ActiveEnterTimestampMonotonic")
+            try:
+                gap = (int(began) - int(ended)) / 1e6
+            except ValueError:
+                gap = -1.0
+            check(ok and 2.0 <= gap < 4.0, name,
+                  f"pid {old_pid} -> {pid}, started {gap:.2f} s after the old one ended (RestartSec=2)")
+            return pid
+
+        ok, s = wait_state(unit, "active", 120)
+        check(ok, "kiosk-active", s)
+        rc, o = sh.run("cat /sys/class/tty/tty0/active")
+        check(o.strip().endswith("tty1"), "tty1-shown", o.strip())
+        no_getty("no-getty-on-tty1")
+        uid = last(f"awk '/^Uid:/ {{print $2}}' /proc/$(systemctl show -P MainPID {unit})/status")
+        check(uid not in ("", "0"), "kiosk-not-root", f"uid {uid}")
+
         # the menu after boot, no login; then keys navigate and run an experiment
         screen(0)
         for k, (name, key, _) in enumerate(keys[:-1]):
@@ -264,33 +331,38 @@ def main():
         vm.keys(["z", "z", "z", "z"])
         screen(5, "menu-after-typing")
 
-        # killed: back within RestartSec (2 s) plus its start
-        pid = main_pid()
-        t = time.monotonic()
-        sh.run(f"kill -KILL {pid}")
-        end = time.monotonic() + 60
-        new = pid
-        while time.monotonic() < end:
-            new = main_pid()
-            if new not in ("0", pid) and state("bgilab-kiosk@tty1")[0] == "active":
-                break
-            time.sleep(0.5)
-        back = time.monotonic() - t
-        result(new not in ("0", pid), "restart-after-kill", f"pid {pid} -> {new} in {back:.1f} s")
-        screen(0, "menu-after-restart")
-        result(state("getty@tty1")[0] != "active", "getty-stays-off-after-restart")
-        rc, o = sh.run("echo gettys=$(" + getty_tty1 + ")")
-        result("gettys=0" in o, "no-getty-on-tty1-after-restart", o.strip())
+        # a student's Esc on the menu ends bgilab kiosk (status 0): started
+        # again, and the getty stays away
+        pid = prop("MainPID")
+        vm.keys(["esc"])
+        restarted(pid, "restart-after-esc")
+        screen(0, "menu-after-esc")
+        no_getty("no-getty-after-esc")
 
-        # the keyboard unplugged and plugged in again: the kiosk stays, reads the new one
-        pid = main_pid()
-        r = vm.monitor("device_del kbd1")
-        time.sleep(3)
-        rc, o = sh.run("ls /dev/input/")
-        result(state("bgilab-kiosk@tty1")[0] == "active" and main_pid() == pid, "survives-unplug", o.replace("\n", " "))
+        # killed: back within RestartSec (2 s)
+        pid = prop("MainPID")
+        sh.run(f"kill -KILL {pid}")
+        restarted(pid, "restart-after-kill")
+        screen(0, "menu-after-restart")
+        no_getty("no-getty-after-kill")
+
+        # the keyboard unplugged and plugged in again: the kiosk stays, and
+        # opens the new one (its open event devices, counted in /proc: udev
+        # grants the input group access some time after the node appears)
+        pid = prop("MainPID")
+
+        def kiosk_inputs():
+            return last(f"ls -l /proc/{pid}/fd 2>/dev/null | grep -c /dev/input/event || true")
+        before = kiosk_inputs()
+        vm.monitor("device_del kbd1")
+        ok, n = wait_for(lambda: (lambda c: (c.isdigit() and before.isdigit() and int(c) < int(before), c))(
+            kiosk_inputs()), 60)
+        check(ok and last(f"systemctl is-active {unit}") == "active" and prop("MainPID") == pid, "survives-unplug",
+              f"the kiosk's event devices {before} -> {n}, kiosk {prop('MainPID')} (was {pid})")
         r = vm.monitor("device_add usb-kbd,id=kbd2,bus=xhci.0,display=vga0")
-        result("Error" not in r, "replug", r.strip().replace("\n", " ")[-120:])
-        time.sleep(5)
+        ok, n2 = wait_for(lambda: (lambda c: (c == before, c))(kiosk_inputs()), 120)
+        check(ok and "Error" not in r, "replug-opened",
+              f"the kiosk's event devices {n} -> {n2}")
 
         def usb_keys(names):
             # QMP's device=vga0 reaches the keyboard bound to vga0 alone (run.py's
@@ -304,49 +376,58 @@ def main():
         screen(2, "form-after-replug")
         usb_keys(["esc"])
         screen(5, "menu-after-replug")
-        result(main_pid() == pid, "same-process-after-replug")
+        check(prop("MainPID") == pid, "same-process-after-replug", f"pid {prop('MainPID')} (was {pid})")
 
         # the instructor's chord: the kiosk ends, the getty's login comes
         vm.keys(["ctrl-alt-shift-f12"])
         ok, s = wait_state("getty@tty1", "active", 60)
-        result(ok, "chord-getty-back", s)
-        ok, s = wait_state("bgilab-kiosk@tty1", "inactive", 30)
-        result(ok, "chord-kiosk-stays-stopped", s)
-        time.sleep(3)
-        rc, o = sh.run("cat /dev/vcs1 | tr -s ' ' | fold -w 80")
-        result("login:" in o, "login-prompt-on-tty1", o.strip()[-200:])
-        result("zzzz" not in o, "no-kiosk-key-reached-the-getty", o.strip()[-200:])
+        check(ok, "chord-getty-back", s)
+        ok, s = wait_state(unit, "inactive", 30)
+        check(ok, "chord-kiosk-stays-stopped", s)
+        ok, o = wait_for(lambda: (lambda t: ("login:" in t, t))(
+            sh.run("cat /dev/vcs1 | tr -s ' ' | fold -w 80")[1]), 60)
+        check(ok, "login-prompt-on-tty1", o.strip()[-200:])
+        check("zzzz" not in o, "no-kiosk-key-reached-the-getty", o.strip()[-200:])
         path = os.path.join(out, "after-chord.ppm")
         vm.screendump(path)
         subprocess.run(["convert", path, os.path.join(out, "after-chord.png")], check=False)
 
         # started again by hand: the getty leaves, the menu is back
-        sh.run("systemctl start bgilab-kiosk@tty1")
+        sh.run(f"systemctl start {unit}")
         ok, s = wait_state("getty@tty1", "inactive", 60)
-        result(ok, "start-again-stops-getty", s)
+        check(ok, "start-again-stops-getty", s)
         screen(0, "menu-started-again")
+        no_getty("no-getty-after-start-again")
+
         # a kiosk that cannot open the display: retried, then it gives up and
         # the login prompt comes back (the manager's environment reaches it)
         sh.run("systemctl set-environment BGI_DRM_DEVICE=/nonexistent BGI_FBDEV=/nonexistent && "
-               "systemctl restart bgilab-kiosk@tty1")
-        ok, s = wait_state("getty@tty1", "active", 180)
-        rc, res = sh.run("systemctl show -P Result bgilab-kiosk@tty1; systemctl show -P NRestarts bgilab-kiosk@tty1")
-        result(ok and "start-limit-hit" in res, "gives-up-getty-back", f"getty {s}, kiosk {res.split()}")
-        rc, o = sh.run("journalctl -b -u bgilab-kiosk@tty1 --no-pager -o cat | grep -c 'no display' || true")
-        result(o.strip().splitlines()[-1:] != ["0"], "journal-says-why", o.strip())
+               f"systemctl restart {unit}")
+        t = time.monotonic()
+        ok, s = wait_state("getty@tty1", "active", 300)
+        res = f"{prop('Result')} after {prop('NRestarts')} restarts"
+        check(ok and res.startswith("start-limit-hit"), "gives-up-getty-back",
+              f"getty {s} {time.monotonic() - t:.0f} s later, kiosk {res}")
+        n = last(f"journalctl -b -u {unit} --no-pager -o cat | grep -c 'no display' || true")
+        check(n.isdigit() and int(n) > 0, "journal-says-why", f"{n} lines say 'no display'")
+        ok, o = wait_for(lambda: (lambda t: ("login:" in t, t))(
+            sh.run("cat /dev/vcs1 | tr -s ' ' | fold -w 80")[1]), 60)
+        check(ok, "login-prompt-after-giving-up", o.strip()[-200:])
+        if check.failed:
+            rc, o = sh.run("journalctl -b --no-pager -o short-monotonic | tail -n 400", 120)
+            with open(os.path.join(out, "journal.txt"), "w") as f:
+                f.write(o)
         sh.run("systemctl poweroff --no-block")
     finally:
         vm.stop()
-    t3 = time.monotonic()
-    log(f"timing: packages {t1 - t0:.0f} s, image {t2 - t1:.0f} s, boot to the test shell {boot_s:.0f} s, "
-        f"checks and shutdown {t3 - t2 - boot_s:.0f} s; total {t3 - t0:.0f} s")
-    log(f"{len(passed)} passed, {len(failed)} failed" + (f": {' '.join(failed)}" if failed else ""))
-    return 1 if failed else 0
+    t3, c3 = time.monotonic(), cpu()
+    log(f"timing: packages and base {t1 - t0:.0f} s (CPU {c1 - c0:.0f} s), image {t2 - t1:.0f} s "
+        f"(CPU {c2 - c1:.0f} s), boot to the test shell {boot_s:.0f} s "
+        f"(qemu's CPU {boot_cpu:.0f} s), checks and shutdown "
+        f"{t3 - t2 - boot_s:.0f} s (qemu's and this script's CPU for both: {c3 - c2:.0f} s); "
+        f"total {t3 - t0:.0f} s")
+    return check.summary(t3 - t0)
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except RuntimeError as e:
-        log(f"FAIL: {e}")
-        sys.exit(1)
+    run.run_main(main)

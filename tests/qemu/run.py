@@ -561,6 +561,50 @@ class VM:
         self.serial_log.close()
 
 
+# ---------------------------------------------------------------- checks
+
+class Checks:
+    """The PASS/FAIL lines of one test run (named by prefix) and their tally;
+    called as check(ok, name, message), it returns ok."""
+
+    def __init__(self, prefix):
+        self.prefix, self.passed, self.failed = prefix, [], []
+
+    def __call__(self, ok, name, msg=""):
+        (self.passed if ok else self.failed).append(name)
+        log(f"{'PASS' if ok else 'FAIL'} {self.prefix}: {name} {msg}".rstrip())
+        return ok
+
+    def summary(self, seconds):
+        log(f"{self.prefix}: {len(self.passed)} passed, {len(self.failed)} failed in {seconds:.1f} s" +
+            (f": {' '.join(self.failed)}" if self.failed else ""))
+        return 1 if self.failed else 0
+
+
+def screen_until(vm, path, expected, fmt, timeout, pause=0.3):
+    """Screendumps into path until the screen is the memory rendering
+    expected((width, height)) gives the path of (rendered at the screen's
+    size when the program fills it), or timeout seconds pass: the program
+    may still show the screen before (shots.poll). Returns (ok, message)."""
+    def judge(_):
+        try:
+            w, h, _ = read_ppm(path)
+            return compare(expected((w, h)), path, fmt)
+        except (OSError, ValueError) as e:
+            return False, f"no memory rendering: {e}"
+    ok, msg, _ = shots.poll(lambda: path if vm.screendump(path) else None, judge, timeout, pause)
+    return ok, msg if msg != "no picture could be taken" else "screendump never settled"
+
+
+def run_main(main):
+    """Exit with main()'s status; a RuntimeError (qemu gone, a timeout) is a failure."""
+    try:
+        sys.exit(main())
+    except RuntimeError as e:
+        log(f"FAIL: {e}")
+        sys.exit(1)
+
+
 # ---------------------------------------------------------------- main
 
 def main():
@@ -640,21 +684,11 @@ def main():
         return os.path.join(d, f"{k:04d}.ppm")
 
     def kiosk_screen(k):
-        """Screendumps until the screen is the kiosk's k-th (up to ~15 s: it
-        may still show the previous one)."""
+        """The screen is the kiosk's k-th (within 15 s)."""
         name = f"kiosk-{k}-{KIOSK[k][0]}"
-        path = os.path.join(out, name + ".ppm")
-
-        def judge(_):
-            try:
-                dw, dh, _ = read_ppm(path)
-                return compare(expect_kiosk(k, (dw, dh)), path, lab_fmt)
-            except (OSError, ValueError) as e:
-                return False, f"no memory rendering: {e}"
-        ok, msg, _ = shots.poll(lambda: path if vm.screendump(path) else None, judge, 15, 0.3)
-        result(ok, f"screen-{name}", msg if msg != "no picture could be taken" else
-               "screendump never settled")
-        return ok
+        ok, msg = screen_until(vm, os.path.join(out, name + ".ppm"), lambda size: expect_kiosk(k, size),
+                               lab_fmt, 15)
+        return result(ok, f"screen-{name}", msg)
 
     def lab_hash():
         if "hash" not in expected:
@@ -664,12 +698,7 @@ def main():
             expected["hash"] = [w for w in p.stdout.split("\n") if w.startswith("@@HASH")][0]
         return expected["hash"]
 
-    passed, failed = [], []
-
-    def result(ok, name, msg=""):
-        (passed if ok else failed).append(name)
-        log(f"{'PASS' if ok else 'FAIL'} {args.config}: {name} {msg}".rstrip())
-
+    result = Checks(args.config)
     fmt_of = {}  # backend -> pixel format seen, for comparing shell-requested shots
     t0 = time.monotonic()
     vm = VM(out, kernel, initrd, cfg)
@@ -829,8 +858,7 @@ def main():
         check_sound(vm.wav_path, result)
     if not done:
         result(False, "guest-finished", "no @@DONE (timeout or crash; see serial.log)")
-    log(f"{args.config}: {len(passed)} passed, {len(failed)} failed in {time.monotonic() - t0:.1f} s")
-    return 1 if failed else 0
+    return result.summary(time.monotonic() - t0)
 
 
 def check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result, fmt_of, config):
@@ -860,8 +888,4 @@ def check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except RuntimeError as e:
-        log(f"FAIL: {e}")
-        sys.exit(1)
+    run_main(main)

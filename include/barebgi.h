@@ -51,6 +51,12 @@ unsigned long bgi_clock_ms(void);
 /* bgi_input_script - queues keys as BGI_INPUT does (same syntax). Returns 0, -EINVAL, or
  * -ENOTSUP for mouse events (they need BGI_INPUT's pacing, see README). */
 int bgi_input_script(const char *script);
+/* bgi_input_ended - 1 when no key can ever come again (a BGI_INPUT script
+ * has run out and nothing else types: getch gives the documented Esc), 0
+ * while a keyboard, terminal or script may still type; -ENODEV outside
+ * graphics mode. A menu that ignores Esc (bgilab kiosk --no-quit) ends on
+ * it all the same: nobody could ever leave it otherwise. */
+int bgi_input_ended(void);
 /* bgi_visual_rgb - the visible page as 0x00RRGGBB, w*h values, row-major, into
  * out (at least w*h entries). Returns 0 or -ENODEV. For tests and snapshots. */
 int bgi_visual_rgb(unsigned *out, int *w, int *h);

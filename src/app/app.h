@@ -45,7 +45,8 @@ void no_display_help(FILE *f, const char *what, const char *instead, const char 
 
 /* kiosk.c */
 int cmd_kiosk(int argc, char **argv);
-/* kiosk_run - the menu on an open graphics context; returns when asked to quit. */
-int kiosk_run(unsigned idle_ms);
+/* kiosk_run - the menu on an open graphics context; returns when asked to
+ * quit (no_quit: not by Esc or q on the menu, only when no key can come). */
+int kiosk_run(unsigned idle_ms, int no_quit);
 
 #endif

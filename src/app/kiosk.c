@@ -3,6 +3,10 @@
  * the manual, a parameter form with defaults and validation, the views.
  * Arrows move, Enter chooses, Esc goes back; after idle_ms without a key
  * any screen returns to the menu (so the next student finds it there).
+ * --no-quit (the service's command line): Esc and q on the menu do nothing,
+ * since each exit is a restart that counts toward the unit's start limit
+ * (five students' Escs in two minutes would give the console to a login
+ * prompt); the instructor's exit chord is the way out.
  * --snapshot-dir DIR (a test hook, see play.h) writes the screen before
  * every key it reads; tests/lab/test_kiosk.c drives the kiosk with it.
  */
@@ -19,6 +23,8 @@
 
 /* /etc/bgilab/kiosk.conf as read at start (NULL: every experiment, no report). */
 static const struct kiosk_conf *kconf;
+/* --no-quit: the menu is not left by Esc or q. */
+static int menu_no_quit;
 
 static int menu_count(void) { return kconf && kconf->nmenu ? kconf->nmenu : lab_module_count(); }
 static const struct lab_module *menu_at(int i)
@@ -52,7 +58,8 @@ static void draw_menu(int sel)
             ui_text(U(4), getmaxy() - U(len > cols ? 34 : 22) + U(12) * line, LIGHTRED, "%.*s", cols,
                     kconf->problems + at);
     }
-    ui_footer("Up/Down choose   Enter open   H help   Esc quit");
+    ui_footer(menu_no_quit ? "Up/Down choose   Enter open   H help"
+                           : "Up/Down choose   Enter open   H help   Esc quit");
 }
 
 /* The form's layout: line i (0 is Run) at form_y(i); values from VALUE_X. */
@@ -275,9 +282,10 @@ static int form(const struct lab_module *m)
     }
 }
 
-int kiosk_run(unsigned idle_ms)
+int kiosk_run(unsigned idle_ms, int no_quit)
 {
     play_idle_ms = idle_ms;
+    menu_no_quit = no_quit;
     int sel = 0, n = menu_count();
     for (;;) {
         draw_menu(sel);
@@ -285,7 +293,10 @@ int kiosk_run(unsigned idle_ms)
         switch (c) {
         case KEY_ESC:
         case 'q':
-            return 0;
+            /* when no key can ever come (a script ran out), it ends all the same */
+            if (!no_quit || bgi_input_ended() == 1)
+                return 0;
+            break;
         case KEY_UP:
             sel = sel > 0 ? sel - 1 : n - 1;
             break;
@@ -316,12 +327,14 @@ int cmd_kiosk(int argc, char **argv)
 {
     static struct kiosk_conf conf;
     const char *conf_path = BGILAB_KIOSK_CONF;
-    int conf_required = 0, idle_given = 0;
+    int conf_required = 0, idle_given = 0, no_quit = 0;
     unsigned idle = 300;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            puts("usage: bgilab kiosk [--config FILE] [--idle SECONDS] [--snapshot-dir DIR]\n"
+            puts("usage: bgilab kiosk [--config FILE] [--idle SECONDS] [--no-quit] [--snapshot-dir DIR]\n"
                  "  the full-screen menu: Up/Down choose, Enter open, Esc back, H help.\n"
+                 "  --no-quit: Esc and q on the menu do nothing (as the service runs it:\n"
+                 "  the instructor's exit chord leaves).\n"
                  "  After SECONDS (default 300, 0 = never) without a key it returns to the menu.\n"
                  "  --config FILE: the settings (default " BGILAB_KIOSK_CONF "; see bgilab(1)).\n"
                  "  --snapshot-dir DIR (for tests): before reading each key, write the screen\n"
@@ -340,6 +353,10 @@ int cmd_kiosk(int argc, char **argv)
             idle = (unsigned)s;
             idle_given = 1;
             i++;
+            continue;
+        }
+        if (!strcmp(argv[i], "--no-quit")) {
+            no_quit = 1;
             continue;
         }
         if (!strcmp(argv[i], "--config") && i + 1 < argc) {
@@ -381,7 +398,7 @@ int cmd_kiosk(int argc, char **argv)
             return 1;
         }
     }
-    int rc = kiosk_run(idle * 1000u);
+    int rc = kiosk_run(idle * 1000u, no_quit);
     closegraph();
     return rc;
 }

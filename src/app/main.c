@@ -27,7 +27,7 @@ static int default_action(void)
     int err = graphresult();
     const char *backend = err == grOk ? bgi_backend_name() : NULL;
     if (backend && strcmp(backend, "memory") != 0) {
-        int rc = kiosk_run(0);
+        int rc = kiosk_run(0, 0);
         closegraph();
         return rc;
     }

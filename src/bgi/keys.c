@@ -230,6 +230,14 @@ BGI_EXPORT unsigned long bgi_clock_ms(void)
     return g->opened ? (unsigned long)bgi_now_ms(g) : 0;
 }
 
+BGI_EXPORT int bgi_input_ended(void)
+{
+    struct bgi *g = bgi_current();
+    if (!g->opened)
+        return -ENODEV;
+    return npushed == 0 && bgi_keyq_empty(&g->input.q) && bgi_input_exhausted(&g->input);
+}
+
 BGI_EXPORT int bgi_input_script(const char *script)
 {
     struct bgi *g = bgi_current();

@@ -26,7 +26,7 @@ done
 unit=$(find "$t/d" -name 'bgilab-kiosk@.service')
 users=$(find "$t/d" -path '*/sysusers.d/bgilab.conf')
 [ -n "$unit" ] && [ -n "$users" ] || bad "the unit or the sysusers file is missing"
-grep -q "^ExecStart=$prefix/bin/bgilab kiosk$" "$unit" || bad "ExecStart is not under $prefix: $(grep ExecStart "$unit")"
+grep -q "^ExecStart=$prefix/bin/bgilab kiosk --no-quit$" "$unit" || bad "ExecStart is not under $prefix: $(grep ExecStart "$unit")"
 if [ "$default_library" != static ]; then
     [ -L "$libdir/libbarebgi.so" ] && [ -f "$libdir/libbarebgi.so.0.1.0" ] || bad "no libbarebgi.so link and library in $libdir"
     [ -L "$libdir/libbarebgi.so.0" ] || bad "no libbarebgi.so.0 (the soname)"

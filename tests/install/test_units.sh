@@ -13,7 +13,7 @@ trap 'rm -rf "$t"' EXIT
 fail=0
 bad() { echo "FAIL: $*" >&2; fail=1; }
 
-grep -qx "ExecStart=$bindir/bgilab kiosk" "$unit" || bad "ExecStart is not $bindir/bgilab kiosk: $(grep ExecStart "$unit")"
+grep -qx "ExecStart=$bindir/bgilab kiosk --no-quit" "$unit" || bad "ExecStart is not $bindir/bgilab kiosk --no-quit: $(grep ExecStart "$unit")"
 for want in 'Conflicts=getty@%i.service' 'OnSuccess=bgilab-kiosk-giveup@%i.service' 'OnFailure=bgilab-kiosk-giveup@%i.service' \
     'User=bgilab' 'Restart=always' 'StartLimitBurst=5' 'StartLimitIntervalSec=120' \
     'NoNewPrivileges=yes' 'ProtectSystem=strict' 'ProtectHome=yes' 'PrivateTmp=yes' \

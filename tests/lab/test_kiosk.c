@@ -485,6 +485,41 @@ int main(int argc, char **argv)
             free(s.rgb);
         }
 
+    /* 8. --no-quit (the service's command line): Esc and q on the menu do
+     *    nothing, the footer does not offer them, Esc still goes back from
+     *    the form; when the script has run out it ends (status 0). Without
+     *    it the first Esc ends the kiosk. */
+    {
+        char dir[64];
+        snprintf(dir, sizeof dir, "%s/snap", tmp);
+        const char *no_quit[] = { "kiosk", "--no-quit", "--snapshot-dir", dir, NULL };
+        /* before: 0 Esc, 1 q, 2 Esc, 3 {down}, 4 q, 5 Enter, 6 Esc (form), 7 Esc (menu); 8 the end */
+        CHECK(run("\eq\e{down}q\r\e\e", no_quit) == 0);
+        CHECK_MSG(nsnaps() == 9, "--no-quit: %d snapshots, want 9", nsnaps());
+        const int rows[9] = { 0, 0, 0, 0, 1, 1, -1, 1, 1 };
+        for (int k = 0; k < 9; k++) {
+            if (snap(k, &s) < 0) {
+                CHECK_MSG(0, "--no-quit: no snapshot %d", k);
+                continue;
+            }
+            if (rows[k] >= 0) {
+                /* the footer, then blue where "   Esc quit" was */
+                CHECK_MSG(text_on(&s, 4, 470, WHITE, BLUE, "Up/Down choose   Enter open   H help           "),
+                          "--no-quit: snapshot %d: not the menu's footer without Esc quit", k);
+                /* the highlighted row: the bar colour at the row's left */
+                int found = -1;
+                for (int i = 0; i < n; i++)
+                    if (px(&s, 14, menu_row_y(i) - 2) == 0x00aaaa)
+                        found = found < 0 ? i : -2;
+                CHECK_MSG(found == rows[k], "--no-quit: snapshot %d: bar on row %d, want %d", k, found, rows[k]);
+            } else
+                CHECK_MSG(is_form(&s), "--no-quit: snapshot %d: not the form", k);
+            free(s.rgb);
+        }
+        CHECK(kiosk("\e{down}", "300") == 0);
+        CHECK_MSG(nsnaps() == 1, "without --no-quit: %d snapshots, want 1 (Esc ends it)", nsnaps());
+    }
+
     closegraph();
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf %s", tmp);

@@ -231,8 +231,10 @@ def main():
         d = os.path.join(exp, "%dx%d" % size)
         if not os.path.isdir(d):
             os.makedirs(d)
-            subprocess.run([args.bgilab, "kiosk", "--config", os.path.join(args.src, "systemd", "kiosk.conf"),
-                            "--snapshot-dir", d], stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+            # as the service runs it (ExecStart: --no-quit)
+            subprocess.run([args.bgilab, "kiosk", "--no-quit", "--config",
+                            os.path.join(args.src, "systemd", "kiosk.conf"), "--snapshot-dir", d],
+                           stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                            env=dict(os.environ, BGI_BACKEND="memory", BGI_SIZE="%dx%d" % size,
                                     BGI_INPUT="".join(k[2] for k in keys) + "\x1b"), check=False)
         return os.path.join(d, f"{k:04d}.ppm")
@@ -273,8 +275,8 @@ def main():
                     return done, v
                 time.sleep(pause)
 
-        def wait_state(u, want, timeout):
-            return wait_for(lambda: (lambda s: (s == want, s))(last(f"systemctl is-active {u}")), timeout)
+        def wait_state(u, want, timeout, pause=1.0):
+            return wait_for(lambda: (lambda s: (s == want, s))(last(f"systemctl is-active {u}")), timeout, pause)
 
         def gettys_on_tty1():
             # agetty's command line names its tty "-" (its stdin), so look at
@@ -310,7 +312,9 @@ def main():
                 gap = (int(began) - int(ended)) / 1e6
             except ValueError:
                 gap = -1.0
-            check(ok and 2.0 <= gap < 4.0, name,
+            # RestartSec, plus the guest's time to set the unit up again
+            # (namespaces, the exec) under TCG: 3.3-3.7 s at a load of 10
+            check(ok and 2.0 <= gap < 8.0, name,
                   f"pid {old_pid} -> {pid}, started {gap:.2f} s after the old one ended (RestartSec=2)")
             return pid
 
@@ -331,12 +335,15 @@ def main():
         vm.keys(["z", "z", "z", "z"])
         screen(5, "menu-after-typing")
 
-        # a student's Esc on the menu ends bgilab kiosk (status 0): started
-        # again, and the getty stays away
-        pid = prop("MainPID")
-        vm.keys(["esc"])
-        restarted(pid, "restart-after-esc")
+        # a student's Esc or q on the menu: nothing (the service runs it
+        # --no-quit; each exit would count toward the start limit): the same
+        # process, no restart, and Up still moves the bar (row 1 to row 0)
+        pid, n_restarts = prop("MainPID"), prop("NRestarts")
+        vm.keys(["esc", "q", "esc", "up"])
         screen(0, "menu-after-esc")
+        check(prop("MainPID") == pid and prop("NRestarts") == n_restarts and
+              last(f"systemctl is-active {unit}") == "active", "esc-on-menu-ignored",
+              f"pid {pid} -> {prop('MainPID')}, restarts {n_restarts} -> {prop('NRestarts')}")
         no_getty("no-getty-after-esc")
 
         # killed: back within RestartSec (2 s)
@@ -400,16 +407,40 @@ def main():
         no_getty("no-getty-after-start-again")
 
         # a kiosk that cannot open the display: retried, then it gives up and
-        # the login prompt comes back (the manager's environment reaches it)
+        # the login prompt comes back (the manager's environment reaches it).
+        # The shipped limit is 5 starts in 120 s. Under TCG a failing start
+        # takes 13 s (load 10) to 45 s (load 20), so whether 5 fall within
+        # 120 s depends on the machine: a drop-in for this test only keeps
+        # the burst and widens the interval (the same mechanism: the limit
+        # refusing the 6th start, OnFailure=, the give-up unit), and
+        # reset-failed starts the count from nothing
+        shipped = (prop("StartLimitBurst"), prop("StartLimitIntervalUSec"))
+        check(shipped == ("5", "2min"), "shipped-start-limit", f"burst {shipped[0]} within {shipped[1]}")
+        sh.run(f"mkdir -p /run/systemd/system/{unit}.service.d && "
+               f"printf '[Unit]\\nStartLimitIntervalSec=1h\\n' >/run/systemd/system/{unit}.service.d/test.conf && "
+               f"systemctl daemon-reload && systemctl reset-failed {unit}")
+        widened = prop("StartLimitIntervalUSec")
+        starts0 = last(f"journalctl -b -u {unit} --no-pager -o cat | grep -c '^Started ' || true")
         sh.run("systemctl set-environment BGI_DRM_DEVICE=/nonexistent BGI_FBDEV=/nonexistent && "
                f"systemctl restart {unit}")
         t = time.monotonic()
-        ok, s = wait_state("getty@tty1", "active", 300)
-        res = f"{prop('Result')} after {prop('NRestarts')} restarts"
-        check(ok and res.startswith("start-limit-hit"), "gives-up-getty-back",
-              f"getty {s} {time.monotonic() - t:.0f} s later, kiosk {res}")
+        ok, s = wait_state("getty@tty1", "active", 600, 2.0)
+        took = time.monotonic() - t
+        starts = last(f"journalctl -b -u {unit} --no-pager -o cat | grep -c '^Started ' || true")
+        try:
+            nstarts = int(starts) - int(starts0)
+        except ValueError:
+            nstarts = -1
+        # systemd 252 keeps the last failure's Result (exit-code) when the
+        # start limit refuses the next start: its journal line says it
+        limit = last(f"journalctl -b -u {unit} --no-pager -o cat | grep -c 'Start request repeated too quickly' "
+                     "|| true")
+        state = last(f"systemctl is-active {unit}")
+        check(ok and nstarts == 5 and limit == "1" and state == "failed", "gives-up-getty-back",
+              f"getty {s} {took:.0f} s later; the kiosk {state} after {nstarts} starts within "
+              f"StartLimitIntervalUSec={widened} ({limit} 'Start request repeated too quickly')")
         n = last(f"journalctl -b -u {unit} --no-pager -o cat | grep -c 'no display' || true")
-        check(n.isdigit() and int(n) > 0, "journal-says-why", f"{n} lines say 'no display'")
+        check(n.isdigit() and int(n) >= 5, "journal-says-why", f"{n} lines say 'no display'")
         ok, o = wait_for(lambda: (lambda t: ("login:" in t, t))(
             sh.run("cat /dev/vcs1 | tr -s ' ' | fold -w 80")[1]), 60)
         check(ok, "login-prompt-after-giving-up", o.strip()[-200:])

@@ -313,8 +313,8 @@ def main():
             except ValueError:
                 gap = -1.0
             # RestartSec, plus the guest's time to set the unit up again
-            # (namespaces, the exec) under TCG: 3.3-3.7 s at a load of 10
-            check(ok and 2.0 <= gap < 8.0, name,
+            # (namespaces, the exec) under TCG: 3.3-5.8 s at a load of 10-13
+            check(ok and 2.0 <= gap < 12.0, name,
                   f"pid {old_pid} -> {pid}, started {gap:.2f} s after the old one ended (RestartSec=2)")
             return pid
 

@@ -233,19 +233,18 @@ static inline uint32_t pack_id(uint32_t c) { return c; }
 static inline uint32_t pack_bgr565(uint32_t c) { return pack_565(swap_rb(c)); }
 
 /*
- * 32-bit cells to 32- and 16-bit pixels, sixteen cells at a time. A group
- * whose cells all carry BAREBGI_RGB_FLAG (a WinBGIm program's true colours)
- * is packed with no table; a group of indices below 16 (the rest of a
- * 16-colour page that holds one COLOR()) is looked up in registers: the
- * first 16 device colours as byte planes (cv->planes), one byte shuffle per
- * plane (pshufb on x86, tbl on ARM); any other group cell by cell. The
- * per-cell test of the flag was a branch or a blend per pixel and kept the
- * loop scalar. Deciding per group costs a mispredicted branch only where
- * the kinds of cell change, at the edges of true-colour areas. All of it is
- * plain (GNU) C that the compiler vectorises; each scale up to 3 is its own
- * instance (s a constant), larger ones share one.
+ * 32-bit cells to 32- and 16-bit pixels (convert_row32.h), a group of 32
+ * cells (AVX2) or 16 at a time. A group whose cells all carry
+ * BAREBGI_RGB_FLAG (a WinBGIm program's true colours) is packed with no
+ * table; a group of indices below 16 (the rest of a 16-colour page that
+ * holds one COLOR()) is looked up in registers; any other group cell by
+ * cell. The per-cell test of the flag was a branch or a blend per pixel and
+ * kept the loop scalar. Deciding per group costs a mispredicted branch only
+ * where the kinds of cell change, at the edges of true-colour areas. All of
+ * it is plain (GNU) C that the compiler vectorises, plus a few AVX2
+ * intrinsics in that instance; each scale up to 3 is its own instance (s a
+ * constant), larger ones share one.
  */
-enum { G = 16 }; /* cells per group */
 typedef uint8_t bgi_v16 __attribute__((vector_size(16)));
 
 #if defined(__clang__)
@@ -253,66 +252,13 @@ typedef uint8_t bgi_v16 __attribute__((vector_size(16)));
 static inline bgi_v16 plane_lookup(bgi_v16 plane, bgi_v16 ix)
 {
     bgi_v16 r;
-    for (int k = 0; k < G; k++)
+    for (int k = 0; k < 16; k++)
         r[k] = plane[ix[k] & 15];
     return r;
 }
 #else
 static inline bgi_v16 plane_lookup(bgi_v16 plane, bgi_v16 ix) { return __builtin_shuffle(plane, ix); }
 #endif
-
-/* The device values of sixteen indices ix (< 16) into v: byte j of each
- * from plane j, interleaved as punpckl/h (zip on ARM) do. 32-bit formats
- * have 24-bit device values (the X byte is 0). */
-typedef uint16_t bgi_v8h __attribute__((vector_size(16)));
-static inline __attribute__((always_inline)) void
-planes_gather(void *v, size_t bpp, const bgi_v16 *restrict planes, bgi_v16 ix)
-{
-    bgi_v16 b0 = plane_lookup(planes[0], ix), b1 = plane_lookup(planes[1], ix);
-#if defined(__clang__)
-    /* clang has GCC's vectors but not __builtin_shuffle: the same bytes, one
-     * by one (clang builds are the fuzzers'; speed is gcc's) */
-    uint8_t *o = v;
-    bgi_v16 b2 = plane_lookup(planes[2], ix);
-    for (int k = 0; k < G; k++) {
-        if (bpp == 2) {
-            o[2 * k] = b0[k];
-            o[2 * k + 1] = b1[k];
-        } else {
-            o[4 * k] = b0[k];
-            o[4 * k + 1] = b1[k];
-            o[4 * k + 2] = b2[k];
-            o[4 * k + 3] = 0;
-        }
-    }
-#else
-    const bgi_v16 lo = { 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23 };
-    const bgi_v16 hi = { 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31 };
-    bgi_v16 p[2] = { __builtin_shuffle(b0, b1, lo), __builtin_shuffle(b0, b1, hi) };
-    if (bpp == 2) {
-        memcpy(v, p, 32);
-        return;
-    }
-    bgi_v16 b2 = plane_lookup(planes[2], ix), z = { 0 };
-    bgi_v16 q[2] = { __builtin_shuffle(b2, z, lo), __builtin_shuffle(b2, z, hi) };
-    const bgi_v8h wlo = { 0, 8, 1, 9, 2, 10, 3, 11 }, whi = { 4, 12, 5, 13, 6, 14, 7, 15 };
-    bgi_v8h w[4];
-    for (int h = 0; h < 2; h++) {
-        bgi_v8h a = (bgi_v8h)p[h], b = (bgi_v8h)q[h];
-        w[2 * h] = __builtin_shuffle(a, b, wlo);
-        w[2 * h + 1] = __builtin_shuffle(a, b, whi);
-    }
-    memcpy(v, w, 64);
-#endif
-}
-
-enum { KIND_RGB, KIND_SMALL, KIND_MIXED };
-static inline int cells_kind(uint32_t any, uint32_t all)
-{
-    if (all & BAREBGI_RGB_FLAG)
-        return KIND_RGB;
-    return any & ~15u ? KIND_MIXED : KIND_SMALL;
-}
 
 /* The true-colour packs on vectors (of any lane count) */
 #define vpack_id(x) ((x) & 0xffffff)

@@ -9,15 +9,18 @@
  * no machine mode there: GCC keeps it in memory, and the baseline (which
  * aarch64 builds) loaded and stored every accumulator on each step.
  *
- * A row is first OR-ed and AND-ed whole to see whether its cells are all
- * true colours (a WinBGIm picture) or all indices below 16 (the rest of a
- * 16-colour page that holds one COLOR()); such a row goes group by group
- * with that kind fixed, so its loop has no branch; a mixed row decides per
- * group of G cells. True colours are packed in vectors; small indices are
- * looked up sixteen at a time in the byte planes of the first 16 device
- * colours (planes_gather); anything else goes cell by cell. Every vector of
- * device pixels is then repeated across by constant shuffles (scales 2, 3)
- * and stored once in each of the scale rows: no row buffer, no second pass.
+ * A row goes group by group (32 cells on AVX2, 16 with 16-byte vectors),
+ * each group loaded once into registers: the AND of its vectors tells all
+ * true colours (a WinBGIm picture), then the OR all indices below 16 (the
+ * rest of a 16-colour page that holds one COLOR()), so that a row of one
+ * kind takes the same, predicted, branch every group. True colours are
+ * packed in vectors; small indices are looked up in registers (vpermd on
+ * AVX2, byte shuffles in the planes of the first 16 device colours
+ * elsewhere); anything else goes cell by cell. Every vector of device
+ * pixels is then repeated across by constant shuffles (scales 2, 3) and
+ * stored once in each of the scale rows: no row buffer, no second pass.
+ * Before, the row was AND-ed and OR-ed whole first, a pass over the cells
+ * that cost as much as converting them at scale 1.
  */
 
 #define R32_CAT2(a, b) a##b
@@ -66,40 +69,33 @@ typedef uint16_t R32(q8h) __attribute__((vector_size(16)));
 #define R32_LANES2 8
 #endif
 
-/* The AND (OP &) or OR (OP |) of n cells, in two vector chains so that
- * the loop waits on neither. */
-#define R32_DEFINE_FOLD(NAME, OP, INIT)                                                      \
-    static inline __attribute__((always_inline)) uint32_t R32(NAME)(                       \
-        const uint32_t *restrict in, int n)                                                  \
-    {                                                                                        \
-        const VU start = (VU){ 0 } + (uint32_t)(INIT);                                       \
-        VU acc[2] = { start, start };                                                        \
-        int i = 0;                                                                           \
-        for (; i + 2 * NV <= n; i += 2 * NV)                                                 \
-            for (int h = 0; h < 2; h++) {                                                    \
-                VU x;                                                                        \
-                memcpy(&x, in + i + h * NV, sizeof x);                                       \
-                acc[h] = acc[h] OP x;                                                        \
-            }                                                                                \
-        acc[0] = acc[0] OP acc[1];                                                           \
-        uint32_t r = acc[0][0];                                                              \
-        for (int k = 1; k < NV; k++)                                                         \
-            r = r OP acc[0][k];                                                              \
-        for (; i < n; i++)                                                                   \
-            r = r OP in[i];                                                                  \
-        return r;                                                                            \
-    }
-R32_DEFINE_FOLD(fold_and, &, ~0u)
-R32_DEFINE_FOLD(fold_or, |, 0)
-
-/* The row's kind: the AND alone tells a true-colour row (a WinBGIm
- * picture's rows, the commonest), the OR only the others. */
-static inline __attribute__((always_inline)) int R32(row_kind)(const uint32_t *restrict in, int n)
+/* A vector of cells from anywhere (cells are only 4-byte aligned). */
+typedef uint32_t R32(vu_any) __attribute__((vector_size(R32_VB), aligned(4), may_alias));
+static inline __attribute__((always_inline)) VU R32(load)(const uint32_t *p)
 {
-    if (R32(fold_and)(in, n) & BAREBGI_RGB_FLAG)
-        return KIND_RGB;
-    return R32(fold_or)(in, n) & ~15u ? KIND_MIXED : KIND_SMALL;
+    return *(const R32(vu_any) *)(const void *)p;
 }
+
+/* Cells per group: four vectors on AVX2, as many 16-byte ones (SSE,
+ * NEON) as make one byte vector of indices. */
+#define GN (R32_VB == 32 ? 32 : 16)
+
+/* The group tests: whether every lane of v has all bits of m (true
+ * colours), whether none has any (indices below 16). vptest on AVX2, one
+ * instruction each; elsewhere the 64-bit halves OR-ed. */
+#if R32_VB == 32
+#define R32_ALL(v, m) _mm256_testc_si256((__m256i)(v), _mm256_set1_epi32((int)(m)))
+#define R32_NONE(v, m) _mm256_testz_si256((__m256i)(v), _mm256_set1_epi32((int)(m)))
+#else
+static inline __attribute__((always_inline)) bool R32(none)(VU v)
+{
+    typedef uint64_t R32(q2d) __attribute__((vector_size(16)));
+    R32(q2d) w = (R32(q2d))v;
+    return !(w[0] | w[1]);
+}
+#define R32_ALL(v, m) R32(none)(~(v) & (m))
+#define R32_NONE(v, m) R32(none)((v) & (m))
+#endif
 
 /* Stores vector d of device pixels at out and at each of the s - 1 rows
  * below, its pixels repeated s times across (PV: the vector type whose
@@ -146,20 +142,14 @@ R32_DEFINE_EMIT(emit2q, uint16_t, R32(q4u), R32(q8h), 8)
  * 32-bit pixels, 2 NV (packed in 32-bit lanes, then narrowed once) for
  * 16-bit ones. */
 #define R32_DEFINE_CHUNK4(PACK)                                                              \
-    static inline __attribute__((always_inline)) VU R32(chunk4_##PACK)(const uint32_t *c)   \
+    static inline __attribute__((always_inline)) VU R32(chunk4_##PACK)(const VU *x)          \
     {                                                                                        \
-        VU x;                                                                                \
-        memcpy(&x, c, sizeof x);                                                             \
-        return v##PACK(x);                                                                   \
+        return v##PACK(x[0]);                                                                \
     }
 #define R32_DEFINE_CHUNK2(PACK)                                                              \
-    static inline __attribute__((always_inline)) VU R32(chunk2_##PACK)(const uint32_t *c)   \
+    static inline __attribute__((always_inline)) VU R32(chunk2_##PACK)(const VU *x)          \
     {                                                                                        \
-        VU a, b;                                                                             \
-        memcpy(&a, c, sizeof a);                                                             \
-        memcpy(&b, c + NV, sizeof b);                                                        \
-        a = v##PACK(a);                                                                      \
-        b = v##PACK(b);                                                                      \
+        VU a = v##PACK(x[0]), b = v##PACK(x[1]);                                             \
         return (VU)__builtin_shufflevector((VH)a, (VH)b, R32_EVEN(R32_LANES2));              \
     }
 R32_DEFINE_CHUNK4(pack_id)
@@ -173,24 +163,24 @@ R32_DEFINE_CHUNK4(swap_rb)
  * (G << 6) + R for BGR565 (at most 524280, no lane overflows); >> 3 and
  * one pack. bw are the byte weights (B, G, R, X), ww the 16-bit ones.
  */
-static inline __attribute__((always_inline)) VU R32(madd565)(const uint32_t *c, int32_t bw,
+static inline __attribute__((always_inline)) VU R32(madd565)(const VU *c, int32_t bw,
                                                             int32_t ww)
 {
     const __m256i keep = _mm256_set1_epi32(0x00f8fcf8);
     const __m256i b8 = _mm256_set1_epi32(bw), w16 = _mm256_set1_epi32(ww);
     __m256i x[2];
     for (int h = 0; h < 2; h++) {
-        __m256i v = _mm256_loadu_si256((const __m256i *)(const void *)(c + 8 * h));
+        __m256i v = (__m256i)c[h];
         v = _mm256_maddubs_epi16(_mm256_and_si256(v, keep), b8);
         x[h] = _mm256_srli_epi32(_mm256_madd_epi16(v, w16), 3);
     }
     return (VU)_mm256_permute4x64_epi64(_mm256_packus_epi32(x[0], x[1]), 0xd8);
 }
-static inline __attribute__((always_inline)) VU R32(chunk2_pack_565)(const uint32_t *c)
+static inline __attribute__((always_inline)) VU R32(chunk2_pack_565)(const VU *c)
 {
     return R32(madd565)(c, 0x00014001, 0x08000001); /* B*1 + G*64, R*1; then *1, *2048 */
 }
-static inline __attribute__((always_inline)) VU R32(chunk2_pack_bgr565)(const uint32_t *c)
+static inline __attribute__((always_inline)) VU R32(chunk2_pack_bgr565)(const VU *c)
 {
     return R32(madd565)(c, 0x00010120, 0x00010040); /* B*32 + G*1, R*1; then *64, *1 */
 }
@@ -199,73 +189,136 @@ R32_DEFINE_CHUNK2(pack_565)
 R32_DEFINE_CHUNK2(pack_bgr565)
 #endif
 
+/*
+ * Indices below 16, a group of GN cells x (in registers) looked up and
+ * emitted. AVX2: in dlut[0..15] itself, held as two vectors t0, t1
+ * (vpermd takes the low 3 bits of each index; bit 3 picks t0 or t1);
+ * cheaper than the byte planes, which need the indices narrowed to bytes.
+ * 16-byte vectors: the indices narrowed to bytes, one byte shuffle per
+ * plane of the 16 device colours (pshufb, tbl), the planes interleaved.
+ */
 #if R32_VB == 32
-/* AVX2: indices below 16 looked up in dlut[0..15] itself, held as two
- * vectors (vpermd twice and a blend per 8 cells: __builtin_shuffle's
- * two-vector form); cheaper than the byte planes, which need the indices
- * narrowed to bytes and the result built in memory. */
-static inline __attribute__((always_inline)) VU R32(small4)(const uint32_t *c, VU t0, VU t1)
+static inline __attribute__((always_inline)) VU R32(small8)(VU x, VU t0, VU t1)
 {
-    VU x;
-    memcpy(&x, c, sizeof x);
-    return __builtin_shuffle(t0, t1, x); /* x < 16: the lanes of t0, then t1 */
+    __m256i xi = (__m256i)x;
+    __m256 r0 = (__m256)_mm256_permutevar8x32_epi32((__m256i)t0, xi);
+    __m256 r1 = (__m256)_mm256_permutevar8x32_epi32((__m256i)t1, xi);
+    return (VU)_mm256_blendv_ps(r0, r1, (__m256)_mm256_slli_epi32(xi, 28));
 }
-static inline __attribute__((always_inline)) VU R32(small2)(const uint32_t *c, VU t0, VU t1)
+static inline __attribute__((always_inline)) void
+R32(small_emit4)(uint8_t *restrict out, size_t pitch, const VU *x, const int s, VU t0, VU t1,
+                 const bgi_v16 *restrict planes)
 {
-    VU a = R32(small4)(c, t0, t1), b = R32(small4)(c + NV, t0, t1);
-    return (VU)__builtin_shufflevector((VH)a, (VH)b, R32_EVEN(R32_LANES2));
+    (void)planes;
+    _Pragma("GCC unroll 8") for (int j = 0; j < GN / NV; j++)
+        R32(emit4)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch, R32(small8)(x[j], t0, t1), s);
+}
+static inline __attribute__((always_inline)) void
+R32(small_emit2)(uint8_t *restrict out, size_t pitch, const VU *x, const int s, VU t0, VU t1,
+                 const bgi_v16 *restrict planes)
+{
+    (void)planes;
+    _Pragma("GCC unroll 8") for (int j = 0; j < GN / NV / 2; j++) {
+        __m256i a = (__m256i)R32(small8)(x[2 * j], t0, t1);
+        __m256i b = (__m256i)R32(small8)(x[2 * j + 1], t0, t1);
+        /* 16-bit values: the saturating pack keeps them; lanes in order */
+        VU d = (VU)_mm256_permute4x64_epi64(_mm256_packus_epi32(a, b), 0xd8);
+        R32(emit2)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch, d, s);
+    }
 }
 #define R32_SMALL_SETUP                                                                      \
     VU t0, t1;                                                                               \
     memcpy(&t0, dlut, sizeof t0);                                                            \
     memcpy(&t1, dlut + NV, sizeof t1);
-#define R32_SMALL_GROUP(SMALL, EMIT, L)                                                      \
-    if (gk == KIND_SMALL) {                                                                  \
-        for (int j = 0; j < G / (L); j++)                                                    \
-            R32(EMIT)(out + j * step, pitch, R32(SMALL)(c + j * (L), t0, t1), s);            \
-        continue;                                                                            \
-    }
 #else
-#define R32_SMALL_SETUP
-#define R32_SMALL_GROUP(SMALL, EMIT, L)
-#endif
-
-#define R32_DEFINE_ROW(NAME, T, PACK, CHUNK, SMALL, EMIT, L)                                       \
-    static inline __attribute__((always_inline)) void R32(NAME##_run)(                     \
-        uint8_t *restrict out, size_t pitch, const uint32_t *restrict in, int n,             \
-        const int s, const int kind, const uint32_t *restrict dlut,                          \
+static inline __attribute__((always_inline)) void
+R32(small_planes)(uint8_t *restrict out, size_t pitch, const VU *x, const int s, size_t bpp,
+                  const bgi_v16 *restrict planes)
+{
+    typedef uint16_t q8h __attribute__((vector_size(16)));
+    q8h h0 = __builtin_shufflevector((q8h)x[0], (q8h)x[1], 0, 2, 4, 6, 8, 10, 12, 14);
+    q8h h1 = __builtin_shufflevector((q8h)x[2], (q8h)x[3], 0, 2, 4, 6, 8, 10, 12, 14);
+    bgi_v16 ix = __builtin_shufflevector((bgi_v16)h0, (bgi_v16)h1, 0, 2, 4, 6, 8, 10, 12, 14,
+                                         16, 18, 20, 22, 24, 26, 28, 30);
+    bgi_v16 b0 = plane_lookup(planes[0], ix), b1 = plane_lookup(planes[1], ix);
+#define R32_ZIPLO 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23
+#define R32_ZIPHI 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31
+    bgi_v16 p[2] = { __builtin_shufflevector(b0, b1, R32_ZIPLO),
+                     __builtin_shufflevector(b0, b1, R32_ZIPHI) };
+    const size_t at = 16 * (size_t)s; /* bytes of 16 bytes of pixels, scaled */
+    if (bpp == 2) {
+        for (int k = 0; k < 2; k++)
+            R32(emit2q)(out + (size_t)k * at, pitch, (R32(q4u))p[k], s);
+        return;
+    }
+    bgi_v16 b2 = plane_lookup(planes[2], ix), z = { 0 };
+    bgi_v16 q[2] = { __builtin_shufflevector(b2, z, R32_ZIPLO),
+                     __builtin_shufflevector(b2, z, R32_ZIPHI) };
+#undef R32_ZIPLO
+#undef R32_ZIPHI
+    for (int h = 0; h < 2; h++) {
+        q8h a = (q8h)p[h], b = (q8h)q[h];
+        R32(emit4q)(out + (size_t)(2 * h) * at, pitch,
+                    (R32(q4u))__builtin_shufflevector(a, b, 0, 8, 1, 9, 2, 10, 3, 11), s);
+        R32(emit4q)(out + (size_t)(2 * h + 1) * at, pitch,
+                    (R32(q4u))__builtin_shufflevector(a, b, 4, 12, 5, 13, 6, 14, 7, 15), s);
+    }
+}
+#define R32_SMALL_EMIT(NAME, BPP)                                                            \
+    static inline __attribute__((always_inline)) void R32(NAME)(                            \
+        uint8_t *restrict out, size_t pitch, const VU *x, const int s, int t0, int t1,       \
         const bgi_v16 *restrict planes)                                                      \
     {                                                                                        \
-        const size_t step = (size_t)(L) * (size_t)s * sizeof(T);                             \
+        (void)t0;                                                                            \
+        (void)t1;                                                                            \
+        _Pragma("GCC unroll 4") for (int q = 0; q < GN / 16; q++) /* 16 a byte vector */     \
+            R32(small_planes)(out + (size_t)q * 16 * BPP * (size_t)s, pitch, x + 16 / NV * q, \
+                              s, BPP, planes);                                               \
+    }
+R32_SMALL_EMIT(small_emit4, 4)
+R32_SMALL_EMIT(small_emit2, 2)
+#undef R32_SMALL_EMIT
+#define R32_SMALL_SETUP const int t0 = 0, t1 = 0;
+#endif
+
+/*
+ * The row loop. Each group of GN cells is loaded once; the AND and the OR
+ * of its vectors tell its kind (all true colours; all indices below 16;
+ * else mixed, cell by cell), so that a row of one kind takes the same
+ * branch every group, predicted, and reads its cells once: the row-wide
+ * AND and OR passes of before cost as much as the conversion itself.
+ */
+#define R32_DEFINE_ROW(NAME, T, PACK, CHUNK, EMIT, L)                                        \
+    static inline __attribute__((always_inline)) void R32(NAME##_s)(                       \
+        uint8_t *restrict out, size_t pitch, const uint32_t *restrict in, int n,             \
+        const int s, const uint32_t *restrict dlut, const bgi_v16 *restrict planes)          \
+    {                                                                                        \
         R32_SMALL_SETUP                                                                      \
         int i = 0;                                                                           \
-        for (; i + G <= n; i += G, out += (size_t)G * (size_t)s * sizeof(T)) {               \
+        for (; i + GN <= n; i += GN, out += (size_t)GN * (size_t)s * sizeof(T)) {               \
             const uint32_t *c = in + i;                                                      \
-            int gk = kind;                                                                   \
-            if (kind == KIND_MIXED) {                                                        \
-                uint32_t any = 0, all = ~0u;                                                 \
-                for (int k = 0; k < G; k++) {                                                \
-                    any |= c[k];                                                             \
-                    all &= c[k];                                                             \
-                }                                                                            \
-                gk = cells_kind(any, all);                                                   \
-            }                                                                                \
-            if (gk == KIND_RGB) {                                                            \
-                for (int j = 0; j < G / (L); j++)                                            \
-                    R32(EMIT)(out + j * step, pitch, R32(CHUNK##_##PACK)(c + j * (L)), s);           \
+            /* one load a vector, unrolled first: as a loop, GCC made it a       \
+             * memcpy into the stack, and the group went by memory */            \
+            VU x[GN / NV];                                                                    \
+            _Pragma("GCC unroll 8") for (int k = 0; k < GN / NV; k++)                         \
+                x[k] = R32(load)(c + k * NV);                                                \
+            VU all = x[0];                                                                   \
+            _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) all &= x[k];            \
+            if (R32_ALL(all, BAREBGI_RGB_FLAG)) {                                            \
+                _Pragma("GCC unroll 8") for (int j = 0; j < GN / (L); j++)                    \
+                    R32(EMIT)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch,               \
+                              R32(CHUNK##_##PACK)(x + j * ((L) / NV)), s);                   \
                 continue;                                                                    \
             }                                                                                \
-            R32_SMALL_GROUP(SMALL, EMIT, L)                                                  \
-            T v[G];                                                                          \
-            if (gk == KIND_SMALL) {                                                          \
-                bgi_v16 ix;                                                                  \
-                for (int k = 0; k < G; k++)                                                  \
-                    ix[k] = (uint8_t)c[k];                                                   \
-                planes_gather(v, sizeof(T), planes, ix);                                     \
-            } else {                                                                         \
-                for (int k = 0; k < G; k++)                                                  \
-                    v[k] = (T)CELL32(c[k], PACK);                                            \
+            VU any = x[0]; /* only now: true-colour rows never need it */                    \
+            _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) any |= x[k];            \
+            if (R32_NONE(any, ~15u)) {                                                       \
+                R32(small_##EMIT)(out, pitch, x, s, t0, t1, planes);                         \
+                continue;                                                                    \
             }                                                                                \
+            T v[GN];                                                                          \
+            for (int k = 0; k < GN; k++)                                                      \
+                v[k] = (T)CELL32(c[k], PACK);                                                \
             for (size_t j = 0; j < sizeof v / 16; j++) {                                     \
                 R32(q4u) d;                                                                  \
                 memcpy(&d, (const uint8_t *)v + 16 * j, sizeof d);                           \
@@ -277,18 +330,6 @@ static inline __attribute__((always_inline)) VU R32(small2)(const uint32_t *c, V
             for (int r = 0; r < s; r++)                                                      \
                 for (int j = 0; j < s; j++)                                                  \
                     memcpy(out + (size_t)r * pitch + (size_t)j * sizeof v, &v, sizeof v);    \
-        }                                                                                    \
-    }                                                                                        \
-    static inline __attribute__((always_inline)) void R32(NAME##_s)(                       \
-        uint8_t *restrict out, size_t pitch, const uint32_t *restrict in, int n,             \
-        const int s, const uint32_t *restrict dlut, const bgi_v16 *restrict planes)          \
-    {                                                                                        \
-        switch (R32(row_kind)(in, n)) {                                                      \
-        case KIND_RGB: R32(NAME##_run)(out, pitch, in, n, s, KIND_RGB, dlut, planes); break; \
-        case KIND_SMALL:                                                                     \
-            R32(NAME##_run)(out, pitch, in, n, s, KIND_SMALL, dlut, planes);                 \
-            break;                                                                           \
-        default: R32(NAME##_run)(out, pitch, in, n, s, KIND_MIXED, dlut, planes); break;     \
         }                                                                                    \
     }                                                                                        \
     static void R32(NAME)(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in,  \
@@ -303,11 +344,10 @@ static inline __attribute__((always_inline)) VU R32(small2)(const uint32_t *c, V
         }                                                                                    \
     }
 
-R32_DEFINE_ROW(row_xrgb, uint32_t, pack_id, chunk4, small4, emit4, R32_LANES4)
-R32_DEFINE_ROW(row_xbgr, uint32_t, swap_rb, chunk4, small4, emit4, R32_LANES4)
-R32_DEFINE_ROW(row_rgb565, uint16_t, pack_565, chunk2, small2, emit2, R32_LANES2)
-R32_DEFINE_ROW(row_bgr565, uint16_t, pack_bgr565, chunk2, small2, emit2, R32_LANES2)
-
+R32_DEFINE_ROW(row_xrgb, uint32_t, pack_id, chunk4, emit4, R32_LANES4)
+R32_DEFINE_ROW(row_xbgr, uint32_t, swap_rb, chunk4, emit4, R32_LANES4)
+R32_DEFINE_ROW(row_rgb565, uint16_t, pack_565, chunk2, emit2, R32_LANES2)
+R32_DEFINE_ROW(row_bgr565, uint16_t, pack_bgr565, chunk2, emit2, R32_LANES2)
 static const row32_set R32(row32_set) = {
     R32_NAME, R32(row_xrgb), R32(row_xbgr), R32(row_rgb565), R32(row_bgr565),
 };
@@ -318,4 +358,6 @@ static const row32_set R32(row32_set) = {
 #undef R32_LANES4
 #undef R32_LANES2
 #undef R32_SMALL_SETUP
-#undef R32_SMALL_GROUP
+#undef GN
+#undef R32_ALL
+#undef R32_NONE

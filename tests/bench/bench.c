@@ -6,8 +6,9 @@
  * full-screen bars, a plain one-store-per-pixel loop over exactly the same
  * pixels for lines and circles, memcpy of the destination for presents.
  *
- * Usage: bench [scale] [present]   (scale < 1 runs shorter, e.g. 0.01 as a smoke
- *        test; `present` measures only the presents)
+ * Usage: bench [scale] [present [NAME]]   (scale < 1 runs shorter, e.g. 0.01 as a
+ *        smoke test; `present` measures only the presents, NAME only those whose
+ *        label contains it, e.g. 565-tc-x1)
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -54,6 +55,7 @@ static unsigned long long page_checksum(void)
 }
 
 static double scale = 1.0;
+static const char *present_only; /* a part of the present labels to run, or NULL */
 static long count(double n) { return (long)(n * scale) + 1; }
 
 /* Runs work() three times (same seed each time) and returns the best ops/s. */
@@ -251,6 +253,10 @@ static void circle_offsets(long n)
  * speed, and the presents looked 5x faster than memcpy. */
 static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
 {
+    char label[64];
+    snprintf(label, sizeof label, "%s-x%d%s", name, sc, rows < 480 ? "-band" : "");
+    if (present_only && !strstr(label, present_only))
+        return;
     uint32_t lut[256];
     for (int i = 0; i < 256; i++)
         lut[i] = (uint32_t)i * 0x010203u;
@@ -292,8 +298,6 @@ static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
     unsigned long long sum = 0;
     for (size_t k = 0; k < bytes; k += 4099)
         sum = sum * 31 + s.base[k];
-    char label[64];
-    snprintf(label, sizeof label, "%s-x%d%s", name, sc, rows < 480 ? "-band" : "");
     report(label, best_conv, sum, best_copy, "memcpy");
     bgi_converter_free(&cv);
     free(s.base);
@@ -423,7 +427,8 @@ int main(int argc, char **argv)
     lcg_seed(1);
     for (long i = 0; i < 4 * nl; i++)
         line_xy[i] = rnd(i % 2 ? 480 : 640);
-    if (argc > 2 && !strcmp(argv[2], "present")) { /* bench SCALE present: only these */
+    if (argc > 2 && !strcmp(argv[2], "present")) { /* bench SCALE present [NAME] */
+        present_only = argc > 3 ? argv[3] : NULL;
         present_section(nl);
         closegraph();
         free(line_xy);

@@ -100,8 +100,8 @@ static void fill_byte_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
 
 /*
  * Pages of 32-bit cells, for the row kinds the converter tells apart
- * (src/display/convert.c: all true colour, all indices < 16, else per group
- * of 16). PAGE_W_RGB: true colours only, some with the top bits set as NOT
+ * (src/display/convert_row32.h: per group of 32 or 16 cells, all true
+ * colour, all indices < 16, else cell by cell). PAGE_W_RGB: true colours only, some with the top bits set as NOT
  * writes leave them. PAGE_W_16: indices < 16 only, on a widened page.
  * PAGE_W_ROWS, by row: all true colour; all < 16; < 16 with one true colour
  * at a position that moves from row to row (every place of a group); < 16
@@ -270,12 +270,13 @@ static void test_byte_pages(const uint32_t *lut, const uint32_t *lut2)
     test_page_kinds(lut, lut2, PAGE_16, PAGE_MIXED, 41, starts, 7);
 }
 
-/* 32-bit pages by group of 16: rows long enough for three groups and a
- * tail, runs of every length from starts on and around group edges. */
+/* 32-bit pages by group (of 32 cells with AVX2, else 16): rows long
+ * enough for two groups of 32 and a tail, runs of every length from starts
+ * on and around group edges. */
 static void test_wide_kinds(const uint32_t *lut, const uint32_t *lut2)
 {
-    static const int starts[] = { 0, 1, 15, 17 }; /* around groups of 16 */
-    test_page_kinds(lut, lut2, PAGE_W_RGB, PAGE_W_ROWS, 53, starts, 4);
+    static const int starts[] = { 0, 1, 15, 33 }; /* around groups of 16 and 32 */
+    test_page_kinds(lut, lut2, PAGE_W_RGB, PAGE_W_ROWS, 69, starts, 4);
 }
 
 static void test_exhaustive(const uint32_t *lut)

@@ -136,11 +136,19 @@ compat_env = []
 if get_option('b_sanitize') != 'none'
   compat_env += ['BAREBGI_SANITIZE_CFLAGS=-fsanitize=' + get_option('b_sanitize')]
 endif
+# A cross build (.ci/cross/aarch64.txt): the corpus is built by its compilers
+# and run through meson's exe_wrapper (run-compat.sh).
+if meson.is_cross_build()
+  compat_env += ['BAREBGI_CC=' + ' '.join(cc.cmd_array())]
+  if add_languages('cpp', required : false, native : false)
+    compat_env += ['BAREBGI_CXX=' + ' '.join(meson.get_compiler('cpp').cmd_array())]
+  endif
+endif
 foreach c : compat_cases
   prog = c.length() > 5 and c[5] != '' ? c[5] : c[0]
   src = corpus / prog + (fs.exists(corpus / prog + '.c') ? '.c' : '.cpp')
   test('compat-' + c[0], run_compat,
-    args : [bgicc_tree, ppmcheck.full_path(), compat_golden, compat_work, c[0], src,
+    args : [bgicc_tree, ppmcheck, compat_golden, compat_work, c[0], src,
             c[1], c[2], c[3].to_string(), c[4]] + (c.length() > 6 ? c[6] : []),
     env : compat_env,
     depends : [libbarebgi, ppmcheck] + chr_targets,
@@ -153,10 +161,13 @@ compat_unit = executable('test-compat', 'test_compat.c',
   link_with : libbarebgi_static, dependencies : lib_deps)
 test('compat-calls', compat_unit, env : {'BGI_BACKEND' : 'memory'}, suite : 'compat')
 
-# bgicc itself, from the build tree and installed.
+# bgicc itself, from the build tree and installed. Suite native-only: bgicc -r
+# starts the program it built itself, which qemu-aarch64 user emulation cannot
+# do without binfmt_misc (the cross build's run in .ci/run leaves it out; the
+# corpus above is built with bgicc there too).
 test('compat-bgicc', find_program('bgicc-test.sh'),
   args : [bgicc_tree, find_program('meson').full_path(), meson.project_build_root(),
           meson.current_build_dir() / 'bgicc-work'],
   env : compat_env,
   depends : [libbarebgi_shared, libbarebgi_static],
-  suite : 'compat', timeout : 300)
+  suite : ['compat', 'native-only'], timeout : 300)

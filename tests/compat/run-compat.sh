@@ -35,6 +35,12 @@ done
 fail() { echo "FAIL: $name: $*"; exit 1; }
 # shellcheck source=../golden-check.sh
 . "$(dirname "$0")/../golden-check.sh"
+# A cross build: its compilers (BAREBGI_CC, BAREBGI_CXX, from meson) and its
+# programs run through meson's exe_wrapper (tests/exewrap.sh); clang is the
+# build machine's own there, so not one of the ways.
+wrap=${MESON_EXE_WRAPPER:-}
+case $ppmcheck in /*) ;; *) ppmcheck=$PWD/$ppmcheck ;; esac # a target, relative to the build dir
+cc=${BAREBGI_CC:-cc} cxx=${BAREBGI_CXX:-c++}
 
 work=$top/$name
 rm -rf "$work"
@@ -48,13 +54,15 @@ done
 
 case $src in
 *.cpp)
-    set -- "c++|CXX=c++"
-    if command -v clang++ >/dev/null; then set -- "$@" "clang++|CXX=clang++"; else echo "note: no clang++, not built with it"; fi
+    set -- "c++|CXX=$cxx"
+    if [ -n "${BAREBGI_CXX:-}" ]; then echo "note: a cross build, not built with clang++"
+    elif command -v clang++ >/dev/null; then set -- "$@" "clang++|CXX=clang++"; else echo "note: no clang++, not built with it"; fi
     ;;
 *)
-    set -- "cc|CC=cc" "gnu89|CC=cc|-std=gnu89" \
-        "gcc14|CC=cc -Werror=implicit-function-declaration -Werror=implicit-int"
-    if command -v clang >/dev/null; then set -- "$@" "clang|CC=clang"; else echo "note: no clang, not built with it"; fi
+    set -- "cc|CC=$cc" "gnu89|CC=$cc|-std=gnu89" \
+        "gcc14|CC=$cc -Werror=implicit-function-declaration -Werror=implicit-int"
+    if [ -n "${BAREBGI_CC:-}" ]; then echo "note: a cross build, not built with clang"
+    elif command -v clang >/dev/null; then set -- "$@" "clang|CC=clang"; else echo "note: no clang, not built with it"; fi
     ;;
 esac
 
@@ -82,23 +90,31 @@ for v in "$@"; do
     status=0
     # shellcheck disable=SC2086 # the --env settings split on purpose
     printf '%b' "$input" | env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$label.ppm" \
-        timeout 60 "./prog-$label" >"stdout-$label.txt" 2>"stderr-$label.txt" || status=$?
-    [ "$status" = "$want_exit" ] ||
-        { cat "stderr-$label.txt"; fail "$label build: exit status $status, expected $want_exit"; }
+        timeout 60 $wrap "./prog-$label" >"stdout-$label.txt" 2>"stderr-$label.txt" || status=$?
+    # C89 leaves main's status undefined when it falls off the end, as the
+    # Turbo C 2.0 programs' main() does: the gnu89 build exits with what the
+    # last call left in the result register (0 on x86-64, 152 on arm64), so
+    # only a status the program returns itself is checked there
+    if [ "$label" = gnu89 ] && [ "$want_exit" = 0 ]; then
+        :
+    elif [ "$status" != "$want_exit" ]; then
+        cat "stderr-$label.txt"
+        fail "$label build: exit status $status, expected $want_exit"
+    fi
     # each line of TEXT must be a line's part, in any order
     printf '%s\n' "$want_text" | while IFS= read -r want; do
         [ -z "$want" ] || grep -qF -- "$want" "stdout-$label.txt" ||
             { cat "stdout-$label.txt"; fail "$label build did not print '$want'"; }
     done
     [ -s "$label.ppm" ] || fail "$label build wrote no snapshot"
-    sum=$("$ppmcheck" "$label.ppm" checksum -)
+    sum=$($wrap "$ppmcheck" "$label.ppm" checksum -)
     if [ -z "$first_sum" ]; then
         first_sum=$sum
         first_label=$label
         # to look at
         # shellcheck disable=SC2086
         printf '%b' "$input" | env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$name.png" \
-            timeout 60 "./prog-$label" >/dev/null 2>&1 || true
+            timeout 60 $wrap "./prog-$label" >/dev/null 2>&1 || true
     elif [ "$sum" != "$first_sum" ]; then
         fail "the $label build draws another picture than the $first_label build ($sum, $first_sum)"
     fi

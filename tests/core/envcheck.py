@@ -6,13 +6,15 @@ status before the program runs on it; a snapshot that cannot be written
 makes the exit status non-zero; a signal on the memory backend still writes
 the snapshot and says so."""
 import os
+import shlex
 import signal
 import subprocess
 import sys
 import tempfile
 import time
 
-prog = sys.argv[1]
+# a cross build runs it through meson's exe_wrapper (tests/exewrap.sh)
+prog = [*shlex.split(os.environ.get("MESON_EXE_WRAPPER", "")), sys.argv[1]]
 failures = 0
 tmp = tempfile.mkdtemp(prefix="barebgi-envcheck-")
 
@@ -27,7 +29,7 @@ def run(env, args=(), stdin=b""):
     e = {k: v for k, v in os.environ.items() if not k.startswith("BGI_")}
     e["BGI_BACKEND"] = "memory"
     e.update(env)
-    p = subprocess.run([prog, *args], env=e, input=stdin, capture_output=True, timeout=60)
+    p = subprocess.run([*prog, *args], env=e, input=stdin, capture_output=True, timeout=60)
     return p.returncode, p.stdout.decode(errors="replace"), p.stderr.decode(errors="replace")
 
 
@@ -117,7 +119,7 @@ def signalled(name, sig, mode, env, expect_err):
     path = os.path.join(tmp, name + ".png")
     e = {k: v for k, v in os.environ.items() if not k.startswith("BGI_")}
     e.update({"BGI_BACKEND": "memory", "BGI_SNAPSHOT": path}, **env)
-    p = subprocess.Popen([prog, mode], env=e, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+    p = subprocess.Popen([*prog, mode], env=e, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE)
     line = p.stdout.readline()  # "ran ..."
     if mode in ("wait", "spin"):

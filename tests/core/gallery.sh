@@ -7,7 +7,8 @@ bgilab=$1
 gallery=$2
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-BGI_BACKEND=memory "$bgilab" gallery "$out" >/dev/null 2>&1 || { echo "bgilab gallery failed"; exit 1; }
+# a cross build runs it through meson's exe_wrapper (tests/exewrap.sh)
+BGI_BACKEND=memory ${MESON_EXE_WRAPPER:-} "$bgilab" gallery "$out" >/dev/null 2>&1 || { echo "bgilab gallery failed"; exit 1; }
 bad=0
 n=0
 for f in "$out"/*.png; do

@@ -4,7 +4,8 @@ set -u
 prog=$1
 out=${TMPDIR:-/tmp}/barebgi-unattended-$$.ppm
 rm -f "$out"
-"$prog" "$out" </dev/null 2>"$out.err"
+# a cross build runs it through meson's exe_wrapper (tests/exewrap.sh)
+${MESON_EXE_WRAPPER:-} "$prog" "$out" </dev/null 2>"$out.err"
 rc=$?
 if [ $rc -ne 0 ]; then echo "exit status $rc, expected 0"; cat "$out.err"; exit 1; fi
 grep -q "ending the program" "$out.err" || { echo "no message on stderr"; cat "$out.err"; exit 1; }

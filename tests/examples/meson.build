@@ -42,6 +42,11 @@ test('checker-wrong-pixel', ppmcheck, args : [img['good-line'], 'pixel', '5', '4
 run_example = find_program('run-example.sh')
 meson_prog = find_program('meson')
 cxx = find_program('g++', 'c++', required : false)
+if meson.is_cross_build()
+  # the cross build's C++ compiler (its programs run through meson's exe_wrapper)
+  cxx = find_program(add_languages('cpp', required : false, native : false) ?
+                     meson.get_compiler('cpp').cmd_array()[0] : 'no-cross-c++', required : false)
+endif
 cc_cmd = cc.cmd_array()[0]
 manual = meson.project_source_root() / 'examples' / 'manual'
 golden = meson.current_source_dir() / 'golden.txt'
@@ -146,8 +151,10 @@ cases = [
     '222', '266', '292', '336', '310', '319', '416', '212', '416', '212', '346', '142',
     '346', '142', '239', '248', '239', '248', '310', '319', '292', '336', '310', '319',
     '399', '230', '416', '212', '328', '159', '346', '142', '222', '266', '239', '248']],
-  # the old-style program: void main(), "C:\\TC\\BGI", compiled with no flags at all
-  ['exp11-figures', 'exp11_figures.c', 'plain', '', 0, '',
+  # the old-style program: void main(), "C:\\TC\\BGI", compiled with no flags at all;
+  # its exit status is whatever the last call left in the result register
+  # (0 on x86-64, 152 on arm64): '-', not checked
+  ['exp11-figures', 'exp11_figures.c', 'plain', '', '-', '',
    ['pixel', '95', '100', 'FFFF55', 'pixel', '200', '90', 'FF5555', 'pixel', '95', '190', 'AA5500',
     'pixel', '220', '155', '55FFFF', 'pixel', '480', '60', 'FFFF55', 'pixel', '445', '80', 'FFFFFF',
     'pixel', '140', '310', 'FF5555', 'pixel', '180', '310', '55FF55', 'pixel', '140', '340', '5555FF',
@@ -180,8 +187,8 @@ foreach c : cases
     compiler = cxx.full_path()
   endif
   test(c[0], run_example,
-    args : [meson.project_build_root(), meson_prog.full_path(), ppmcheck.full_path(), golden,
-            c[0], manual / c[1], c[2], compiler, c[3], c[4].to_string()]
+    args : [meson.project_build_root(), meson_prog.full_path(), ppmcheck, golden,
+            c[0], manual / c[1], c[2], compiler, c[3], '@0@'.format(c[4])]
            + (c[5] != '' ? [c[5]] : []) + ['--'] + c[6],
     # A sanitizer build's library needs the program built with the same runtime.
     env : get_option('b_sanitize') != 'none' ? ['BAREBGI_SANITIZE_CFLAGS=-fsanitize=' + get_option('b_sanitize')] : [],

@@ -9,7 +9,8 @@
 # MODE: c89 (-std=c89 -pedantic -Wall -Wextra -Werror), plain (no flags at
 # all, as a student types it) or c++ (the C++ compiler, -Wall -Wextra
 # -Werror). INPUT is printf %b text. EXIT is the status the program must
-# end with. BAREBGI_UPDATE_GOLDEN=1 records the checksum instead of
+# end with ('-': any, for a void main, whose status C leaves undefined).
+# BAREBGI_UPDATE_GOLDEN=1 records the checksum instead of
 # comparing it.
 set -eu
 
@@ -27,6 +28,9 @@ fi
 fail() { echo "FAIL: $name: $*"; exit 1; }
 # shellcheck source=../golden-check.sh
 . "$(dirname "$0")/../golden-check.sh"
+# a cross build's programs run through meson's exe_wrapper (tests/exewrap.sh)
+wrap=${MESON_EXE_WRAPPER:-}
+case $ppmcheck in /*) ;; *) ppmcheck=$PWD/$ppmcheck ;; esac # a target, relative to the build dir
 
 
 # Install once (the tests run in parallel): into a private prefix inside
@@ -79,8 +83,8 @@ grep -v 'libasan\.so[.0-9]*: warning: the use of' compile.log >compile.warnings 
 run() {
     status=0
     printf '%b' "$input" | env -u BGI_INPUT BGI_BACKEND=memory BGI_SNAPSHOT="$1" \
-        timeout 60 ./prog >"$2" 2>stderr.txt || status=$?
-    [ "$status" = "$want_exit" ] || { cat stderr.txt; fail "exit status $status, expected $want_exit"; }
+        timeout 60 $wrap ./prog >"$2" 2>stderr.txt || status=$?
+    [ "$want_exit" = - ] || [ "$status" = "$want_exit" ] || { cat stderr.txt; fail "exit status $status, expected $want_exit"; }
 }
 run "$work/out.ppm" stdout.txt
 [ -s out.ppm ] || fail "no snapshot written to out.ppm"
@@ -92,8 +96,8 @@ run "$work/out.png" stdout2.txt
 cmp -s stdout.txt stdout2.txt || fail "two runs printed different text"
 
 echo "snapshot: $work/out.ppm (and out.png)"
-"$ppmcheck" out.ppm size 640 480 "$@" || fail "the drawing is wrong (see $work/out.png)"
+$wrap "$ppmcheck" out.ppm size 640 480 "$@" || fail "the drawing is wrong (see $work/out.png)"
 
-sum=$("$ppmcheck" out.ppm checksum -)
+sum=$($wrap "$ppmcheck" out.ppm checksum -)
 golden_check "$name" "$sum" "$golden" "$top" "$work/out.png"
 echo "ok: $name"

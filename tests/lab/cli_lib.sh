@@ -17,3 +17,6 @@ lines() { # lines DESCRIPTION FILE PATTERN COUNT
     n=$(grep -cF -- "$3" "$2")
     if [ "$n" != "$4" ]; then echo "FAIL: $1: $n lines with '$3', want $4:"; cat "$2"; fail=1; fi
 }
+# the bgilab under test, through meson's exe_wrapper in a cross build
+. "$(dirname "$0")/../exewrap.sh"
+B=$(exe_wrapped "$B" "$T")

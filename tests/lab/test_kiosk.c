@@ -67,13 +67,19 @@ static int run(const char *keys, const char *const *extra)
     if (system(cmd) != 0)
         return -1;
     setenv("BGI_INPUT", keys, 1);
-    const char *argv[32] = { bgilab };
-    int n = 1;
+    /* A cross build's bgilab runs through meson's exe_wrapper (one word:
+     * qemu-aarch64), as tests/exewrap.sh does for the scripts. */
+    const char *wrapper = getenv("MESON_EXE_WRAPPER");
+    const char *argv[32];
+    int n = 0;
+    if (wrapper && *wrapper)
+        argv[n++] = wrapper;
+    argv[n++] = bgilab;
     for (int i = 0; extra[i] && n < 31; i++)
         argv[n++] = extra[i];
     argv[n] = NULL;
     pid_t pid;
-    if (posix_spawn(&pid, bgilab, NULL, NULL, (char **)argv, environ) != 0)
+    if (posix_spawn(&pid, argv[0], NULL, NULL, (char **)argv, environ) != 0)
         return -1;
     int st;
     if (waitpid(pid, &st, 0) < 0)

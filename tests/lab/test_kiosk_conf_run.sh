@@ -8,6 +8,8 @@ set -eu
 bgilab=$1
 t=$(mktemp -d)
 trap 'rm -rf "$t"' EXIT
+. "$(dirname "$0")/../exewrap.sh"
+bgilab=$(exe_wrapped "$bgilab" "$t")
 fail=0
 bad() { echo "FAIL: $*" >&2; fail=1; }
 export BGI_BACKEND=memory

@@ -8,6 +8,9 @@ foreach t : raster_tests
       include_directories : [internal_inc, public_inc, config_inc],
       link_with : libbarebgi_static,
       dependencies : lib_deps)
-    test('raster_' + t + w[0], exe, suite : 'raster', timeout : 60)
+    # native-only: qemu-aarch64 user emulation accepts setrlimit(RLIMIT_AS)
+    # but does not enforce it, so test_nomem's memory never runs out there
+    test('raster_' + t + w[0], exe, suite : t == 'nomem' ? ['raster', 'native-only'] : 'raster',
+      timeout : 60)
   endforeach
 endforeach

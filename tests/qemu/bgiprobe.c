@@ -16,6 +16,8 @@
  *   bgiprobe kboff [TTY]           sets K_OFF (a crashed predecessor)
  *   bgiprobe kbmode N              sets tty1's keyboard mode to N (K_XLATE 1, K_UNICODE 3)
  *   bgiprobe crtcwatch FILE [CARD] keeps CARD (/dev/dri/card0) open, writes the scanned-out fb id to FILE
+ *   bgiprobe planes CARD           prints "@@PLANES <fourcc>..." (sorted, each once): the
+ *                                  formats CARD's primary planes take
  * Options before the command: --uid N --gid N (drop privileges first).
  */
 #include <errno.h>
@@ -320,6 +322,51 @@ static int cmd_crtcwatch(const char *file, const char *card)
         usleep(50000);
     }
 }
+
+static int fourcc_cmp(const void *a, const void *b)
+{
+    return strcmp((const char *)a, (const char *)b);
+}
+
+static int cmd_planes(const char *card)
+{
+    int fd = open(card, O_RDWR | O_CLOEXEC);
+    if (fd < 0 || drmSetClientCap(fd, DRM_CLIENT_CAP_UNIVERSAL_PLANES, 1) != 0)
+        return 1;
+    drmModePlaneRes *pr = drmModeGetPlaneResources(fd);
+    char names[64][5];
+    int n = 0;
+    for (uint32_t i = 0; pr && i < pr->count_planes; i++) {
+        drmModePlane *p = drmModeGetPlane(fd, pr->planes[i]);
+        drmModeObjectProperties *props =
+            p ? drmModeObjectGetProperties(fd, p->plane_id, DRM_MODE_OBJECT_PLANE) : NULL;
+        bool primary = false;
+        for (uint32_t k = 0; props && k < props->count_props; k++) {
+            drmModePropertyRes *pp = drmModeGetProperty(fd, props->props[k]);
+            primary |= pp && strcmp(pp->name, "type") == 0 && props->prop_values[k] == DRM_PLANE_TYPE_PRIMARY;
+            drmModeFreeProperty(pp);
+        }
+        drmModeFreeObjectProperties(props);
+        for (uint32_t f = 0; primary && f < p->count_formats && n < 64; f++) {
+            bool seen = false;
+            for (int j = 0; j < n; j++)
+                seen |= memcmp(names[j], &p->formats[f], 4) == 0;
+            if (!seen) {
+                memcpy(names[n], &p->formats[f], 4);
+                names[n++][4] = '\0';
+            }
+        }
+        drmModeFreePlane(p);
+    }
+    drmModeFreePlaneResources(pr);
+    close(fd);
+    qsort(names, (size_t)n, sizeof names[0], fourcc_cmp);
+    printf("@@PLANES");
+    for (int j = 0; j < n; j++)
+        printf(" %s", names[j]);
+    printf("\n");
+    return n ? 0 : 1;
+}
 #endif
 
 int main(int argc, char **argv)
@@ -364,6 +411,8 @@ int main(int argc, char **argv)
 #if BAREBGI_HAVE_DRM
     if (strcmp(cmd, "crtcwatch") == 0 && arg)
         return cmd_crtcwatch(arg, a + 2 < argc ? argv[a + 2] : NULL);
+    if (strcmp(cmd, "planes") == 0 && arg)
+        return cmd_planes(arg);
 #endif
     if (strcmp(cmd, "cursorshape") == 0) { /* for the host's expected screens */
         for (int i = 0; i < BGI_CURSOR_H; i++)

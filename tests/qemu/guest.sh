@@ -18,6 +18,16 @@ exec </dev/null >$SERIAL 2>&1 3<$SERIAL
 stty -echo -icrnl <&3 2>/dev/null
 
 echo "@@BOOTED $(cut -d' ' -f1 /proc/uptime)"
+# A PC's VGA BIOS sets a VGA's Miscellaneous Output register to colour I/O
+# addresses (CRTC at 0x3d4). arm64 virt has no BIOS: QEMU's cirrus-vga then
+# drops the driver's CRTC writes and shows an 8x1 screen. Set it as the BIOS
+# does, before the driver claims the device, through the memory BAR that
+# mirrors the VGA ports (BAR1 + 0x02 = port 0x3c2).
+for d in /sys/bus/pci/devices/*; do
+    [ "$(cat "$d/vendor")" = 0x1013 ] && [ "$(cat "$d/class")" = 0x030000 ] || continue
+    echo 1 >"$d/enable"
+    devmem $(($(sed -n 2p "$d/resource" | cut -d' ' -f1) + 2)) 8 0x67 || echo "@@FAIL vga-msr $d"
+done
 for m in $MODULES; do
     insmod /lib/modules/$m.ko || echo "@@FAIL insmod-$m"
 done
@@ -464,6 +474,7 @@ for t in $TESTS; do
     show-drm1) show drm drm1 BGI_DRM_BUFFERS=1 ;;
     show-fbdev) show fbdev fbdev ;;
     show-auto) show auto auto ;;
+    show-fb16) show fbdev fb16 BGI_FBDEV=/dev/fb1 ;;
     restore-*) restore ${t#restore-} ;;
     repair-*) repair ${t#repair-} ;;
     vt-*) vtswitch ${t#vt-} ;;
@@ -560,6 +571,23 @@ for t in $TESTS; do
         which_test cards-skip drm "drm: /dev/dri/card0: no " env BGI_DEBUG=1 bgiprobe which
         which_test cards-named memory "drm: /dev/dri/card0: no " \
             env BGI_DRM_DEVICE=/dev/dri/card0 BGI_FBDEV=/dev/null bgiprobe which ;;
+    planes)
+        # what each card's primary planes take (the backend's choice is
+        # checked on the host against the config's formats)
+        check planes-card1 "@@PLANES XR24" "$(bgiprobe planes /dev/dri/card1)"
+        check planes-card2 "@@PLANES RG16 RG24 XR24" "$(bgiprobe planes /dev/dri/card2)" ;;
+    cards-unconnected)
+        # two GPUs, the first without a connected output (its connector
+        # forced off, as an unplugged monitor: QEMU's display devices always
+        # report one connected): auto skips card0 (no KMS) and card1, and
+        # draws on card2 (cirrus), screens compared on its display
+        for s in /sys/class/drm/card1-*/status; do echo off >"$s"; done
+        sleep 0.5
+        echo "  card1: $(cat /sys/class/drm/card1-*/status | tr '\n' ' ')"
+        which_test unconnected drm "drm: /dev/dri/card1: no connected display" env BGI_DEBUG=1 bgiprobe which
+        which_test unconnected-card2 drm "drm: /dev/dri/card2" env BGI_DEBUG=1 bgiprobe which
+        show auto cirrus
+        for s in /sys/class/drm/card1-*/status; do echo detect >"$s"; done ;;
     *) fail "$t" "unknown test" ;;
     esac
 done

@@ -66,14 +66,26 @@ CONFIGS = {
               "mode-big-1920x1080 ttyquit-drm second-drm second-fbdev exact-drm exact-fbdev"),
     # arm64 (Raspberry Pi class) on qemu-system-aarch64 -M virt: virtio-gpu and a
     # virtio keyboard; vgem loaded first is card0, a DRM device without mode
-    # setting (as the Pi's V3D render node), so the display is card1. The
-    # guest programs are the cross build's (aarch64, static); TCG is slow: one boot.
+    # setting (as the Pi's V3D render node), so the display is card1. A second
+    # GPU, cirrus (card2, fb1), is a driver whose fbdev is RGB565 (the vc4
+    # default): fb16 draws there; cards-unconnected turns card1's output off
+    # and auto must pick card2. The guest programs are the cross build's
+    # (aarch64, static); TCG is slow: one boot.
     "arm64": dict(
-        arch="arm64", qemu=["-device", "virtio-gpu-pci", "-device", "virtio-keyboard-pci"],
-        append="", mods=["vgem", "virtio_pci", "virtio_gpu", "virtio_input"],
-        wait=["/dev/dri/card1", "/dev/fb0", "/dev/input/event0"], drm=1, card="/dev/dri/card1",
-        tests="cards show-auto show-drm show-fbdev restore-drm restore-fbdev lab-drm "
-              "labrestore-drm"),
+        arch="arm64", qemu=["-device", "virtio-gpu-pci,id=vga0", "-device", "virtio-keyboard-pci",
+                            "-device", "cirrus-vga,id=vga1"],
+        append="", mods=["vgem", "virtio_pci", "virtio_gpu", "virtio_input", "cirrus"],
+        wait=["/dev/dri/card1", "/dev/dri/card2", "/dev/fb0", "/dev/fb1", "/dev/input/event0"],
+        drm=1, card="/dev/dri/card1",
+        tests="cards planes show-auto show-drm show-fbdev show-fb16 restore-drm restore-fbdev lab-drm "
+              "labrestore-drm cards-unconnected",
+        # the display device a show TAG's screendumps come from (else the first)
+        dumps={"fb16": "vga1", "cirrus": "vga1"},
+        # the pixel format the backend must choose: virtio-gpu's planes take only
+        # XRGB8888; cirrus' fbdev is RGB565; its planes take RGB565, RGB888 and
+        # XRGB8888 (XRGB8888 preferred)
+        formats={"auto": "XRGB8888", "drm": "XRGB8888", "fbdev": "XRGB8888", "fb16": "RGB565",
+                 "cirrus": "XRGB8888"}),
     "virtio": dict(
         qemu=["-device", "virtio-gpu-pci"], append="", mods=["virtio_pci", "virtio_gpu"],
         wait=["/dev/dri/card0", "/dev/fb0"], drm=1,
@@ -440,13 +452,13 @@ class VM:
         self.mon.sendall(cmd.encode() + b"\n")
         return self._mon_until_prompt(timeout)
 
-    def screendump(self, path, tries=12):
+    def screendump(self, path, tries=12, device=None):
         """Dumps until two in a row are identical (DRM fbdev emulation and
-        virtio flush asynchronously)."""
+        virtio flush asynchronously); device: of another display than the first."""
         prev = None
         for i in range(tries):
             tmp = f"{path}.{i}"
-            self.monitor(f"screendump {tmp}")
+            self.monitor(f"screendump {tmp}" + (f" {device}" if device else ""))
             try:
                 with open(tmp, "rb") as f:
                     data = f.read()
@@ -797,11 +809,11 @@ def main():
                 # frame before. Judge again for a few seconds before failing.
                 verdicts, settled = [], False
                 for _ in range(8):
-                    if vm.screendump(path):
+                    if vm.screendump(path, device=cfg.get("dumps", {}).get(name.split("-")[0])):
                         settled, verdicts = True, []
                         check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect,
                                    lambda ok, n, m="": verdicts.append((ok, n, m)),
-                                   fmt_of, args.config)
+                                   fmt_of, args.config, cfg.get("formats", {}))
                         if all(v[0] for v in verdicts):
                             break
                     time.sleep(0.5)
@@ -861,7 +873,8 @@ def main():
     return result.summary(time.monotonic() - t0)
 
 
-def check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result, fmt_of, config):
+def check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result, fmt_of, config,
+               formats):
     parts = name.split("-")
     step = parts[-1]
     if step in STEPS:
@@ -869,11 +882,14 @@ def check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result
         w, h, _ = read_ppm(path)
         if geo != f"{w}x{h}":
             ok, msg = False, f"backend says {geo}, screen is {w}x{h}; " + msg
-        want_backend = {"drm": "drm", "drm1": "drm", "fbdev": "fbdev"}.get(parts[0])
+        want_backend = {"drm": "drm", "drm1": "drm", "fbdev": "fbdev", "fb16": "fbdev",
+                        "cirrus": "drm"}.get(parts[0])
         if parts[0] == "auto":
             want_backend = "drm" if config in ("bochs", "virtio", "arm64") else "fbdev"
         if want_backend and backend != want_backend:
             ok, msg = False, f"backend {backend}, want {want_backend}; " + msg
+        if parts[0] in formats and fmt != formats[parts[0]]:
+            ok, msg = False, f"format {fmt}, want {formats[parts[0]]}; " + msg
         result(ok, f"screen-{name}", f"[{backend} {fmt}] {msg}")
     elif len(parts) == 3 and parts[1] == "vt" and parts[2] in ("own", "back"):
         ok, msg = compare(expect("fill"), path, fmt_of.get(parts[0], "XRGB8888"))

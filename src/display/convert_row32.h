@@ -191,56 +191,84 @@ R32_DEFINE_CHUNK2(pack_bgr565)
 
 /*
  * Indices below 16, a group of GN cells x (in registers) looked up and
- * emitted. AVX2: in dlut[0..15] itself, held as two vectors t0, t1
- * (vpermd takes the low 3 bits of each index; bit 3 picks t0 or t1);
- * cheaper than the byte planes, which need the indices narrowed to bytes.
- * 16-byte vectors: the indices narrowed to bytes, one byte shuffle per
- * plane of the 16 device colours (pshufb, tbl), the planes interleaved.
+ * emitted: the indices narrowed to bytes, one byte shuffle per plane of
+ * the 16 device colours (pshufb, tbl: a 16-entry table lookup for 16 or 32
+ * cells at once), the planes interleaved into pixels. tab holds the planes
+ * (in both 16-byte halves for AVX2, whose pshufb looks up within each).
+ * On AVX2 this is three times the speed of vpermd from two vectors of
+ * dlut[0..15] and a blend: vpermd goes one at a time, eight cells each.
  */
 #if R32_VB == 32
-static inline __attribute__((always_inline)) VU R32(small8)(VU x, VU t0, VU t1)
-{
-    __m256i xi = (__m256i)x;
-    __m256 r0 = (__m256)_mm256_permutevar8x32_epi32((__m256i)t0, xi);
-    __m256 r1 = (__m256)_mm256_permutevar8x32_epi32((__m256i)t1, xi);
-    return (VU)_mm256_blendv_ps(r0, r1, (__m256)_mm256_slli_epi32(xi, 28));
-}
-static inline __attribute__((always_inline)) void
-R32(small_emit4)(uint8_t *restrict out, size_t pitch, const VU *x, const int s, VU t0, VU t1,
-                 const bgi_v16 *restrict planes)
-{
-    (void)planes;
-    _Pragma("GCC unroll 8") for (int j = 0; j < GN / NV; j++)
-        R32(emit4)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch, R32(small8)(x[j], t0, t1), s);
-}
-static inline __attribute__((always_inline)) void
-R32(small_emit2)(uint8_t *restrict out, size_t pitch, const VU *x, const int s, VU t0, VU t1,
-                 const bgi_v16 *restrict planes)
-{
-    (void)planes;
-    _Pragma("GCC unroll 8") for (int j = 0; j < GN / NV / 2; j++) {
-        __m256i a = (__m256i)R32(small8)(x[2 * j], t0, t1);
-        __m256i b = (__m256i)R32(small8)(x[2 * j + 1], t0, t1);
-        /* 16-bit values: the saturating pack keeps them; lanes in order */
-        VU d = (VU)_mm256_permute4x64_epi64(_mm256_packus_epi32(a, b), 0xd8);
-        R32(emit2)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch, d, s);
-    }
-}
+typedef struct {
+    __m256i p[3];
+} R32(ptab);
 #define R32_SMALL_SETUP                                                                      \
-    VU t0, t1;                                                                               \
-    memcpy(&t0, dlut, sizeof t0);                                                            \
-    memcpy(&t1, dlut + NV, sizeof t1);
+    R32(ptab) tab;                                                                           \
+    for (int j = 0; j < 3; j++)                                                              \
+        tab.p[j] = _mm256_broadcastsi128_si256((__m128i)planes[j]);
+/* The 32 cells as bytes, in the packs' lane order: bytes 0-15 hold cells
+ * 0-3, 8-11, 16-19, 24-27, bytes 16-31 cells 4-7, 12-15, 20-23, 28-31.
+ * Signed saturation keeps 0..15 and makes every other value, negative ones
+ * too, a byte with a bit above the low nibble: the group test, for free. */
+static inline __attribute__((always_inline)) __m256i R32(narrow)(const VU *x)
+{
+    __m256i a = _mm256_packs_epi32((__m256i)x[0], (__m256i)x[1]);
+    __m256i b = _mm256_packs_epi32((__m256i)x[2], (__m256i)x[3]);
+    return _mm256_packs_epi16(a, b);
+}
+/* Emits the group and returns true when all its cells are below 16. */
+static inline __attribute__((always_inline)) bool
+R32(small_emit4)(uint8_t *restrict out, size_t pitch, const VU *x, const int s,
+                 const R32(ptab) *tab)
+{
+    __m256i ix = R32(narrow)(x), z = _mm256_setzero_si256();
+    if (!_mm256_testz_si256(ix, _mm256_set1_epi8((char)0xf0)))
+        return false;
+    __m256i b = _mm256_shuffle_epi8(tab->p[0], ix), g = _mm256_shuffle_epi8(tab->p[1], ix);
+    __m256i r = _mm256_shuffle_epi8(tab->p[2], ix);
+    __m256i bg[2] = { _mm256_unpacklo_epi8(b, g), _mm256_unpackhi_epi8(b, g) };
+    __m256i r0[2] = { _mm256_unpacklo_epi8(r, z), _mm256_unpackhi_epi8(r, z) };
+    /* the unpacks undo the packs' lane order: cells 0-7, 8-15, ... */
+    _Pragma("GCC unroll 2") for (int h = 0; h < 2; h++) {
+        R32(emit4)(out + (size_t)(2 * h) * sizeof(VU) * (size_t)s, pitch,
+                   (VU)_mm256_unpacklo_epi16(bg[h], r0[h]), s);
+        R32(emit4)(out + (size_t)(2 * h + 1) * sizeof(VU) * (size_t)s, pitch,
+                   (VU)_mm256_unpackhi_epi16(bg[h], r0[h]), s);
+    }
+    return true;
+}
+static inline __attribute__((always_inline)) bool
+R32(small_emit2)(uint8_t *restrict out, size_t pitch, const VU *x, const int s,
+                 const R32(ptab) *tab)
+{
+    __m256i ix = R32(narrow)(x);
+    if (!_mm256_testz_si256(ix, _mm256_set1_epi8((char)0xf0)))
+        return false;
+    __m256i lo = _mm256_shuffle_epi8(tab->p[0], ix), hi = _mm256_shuffle_epi8(tab->p[1], ix);
+    /* pixels of cells 0-3, 8-11 | 4-7, 12-15: the 64-bit quarters swapped */
+    R32(emit2)(out, pitch, (VU)_mm256_permute4x64_epi64(_mm256_unpacklo_epi8(lo, hi), 0xd8), s);
+    R32(emit2)(out + sizeof(VU) * (size_t)s, pitch,
+               (VU)_mm256_permute4x64_epi64(_mm256_unpackhi_epi8(lo, hi), 0xd8), s);
+    return true;
+}
 #else
+typedef struct {
+    bgi_v16 p[3];
+} R32(ptab);
+#define R32_SMALL_SETUP                                                                      \
+    R32(ptab) tab;                                                                           \
+    for (int j = 0; j < 3; j++)                                                              \
+        tab.p[j] = planes[j];
 static inline __attribute__((always_inline)) void
 R32(small_planes)(uint8_t *restrict out, size_t pitch, const VU *x, const int s, size_t bpp,
-                  const bgi_v16 *restrict planes)
+                  const R32(ptab) *tab)
 {
     typedef uint16_t q8h __attribute__((vector_size(16)));
     q8h h0 = __builtin_shufflevector((q8h)x[0], (q8h)x[1], 0, 2, 4, 6, 8, 10, 12, 14);
     q8h h1 = __builtin_shufflevector((q8h)x[2], (q8h)x[3], 0, 2, 4, 6, 8, 10, 12, 14);
     bgi_v16 ix = __builtin_shufflevector((bgi_v16)h0, (bgi_v16)h1, 0, 2, 4, 6, 8, 10, 12, 14,
                                          16, 18, 20, 22, 24, 26, 28, 30);
-    bgi_v16 b0 = plane_lookup(planes[0], ix), b1 = plane_lookup(planes[1], ix);
+    bgi_v16 b0 = plane_lookup(tab->p[0], ix), b1 = plane_lookup(tab->p[1], ix);
 #define R32_ZIPLO 0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23
 #define R32_ZIPHI 8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31
     bgi_v16 p[2] = { __builtin_shufflevector(b0, b1, R32_ZIPLO),
@@ -251,7 +279,7 @@ R32(small_planes)(uint8_t *restrict out, size_t pitch, const VU *x, const int s,
             R32(emit2q)(out + (size_t)k * at, pitch, (R32(q4u))p[k], s);
         return;
     }
-    bgi_v16 b2 = plane_lookup(planes[2], ix), z = { 0 };
+    bgi_v16 b2 = plane_lookup(tab->p[2], ix), z = { 0 };
     bgi_v16 q[2] = { __builtin_shufflevector(b2, z, R32_ZIPLO),
                      __builtin_shufflevector(b2, z, R32_ZIPHI) };
 #undef R32_ZIPLO
@@ -264,21 +292,24 @@ R32(small_planes)(uint8_t *restrict out, size_t pitch, const VU *x, const int s,
                     (R32(q4u))__builtin_shufflevector(a, b, 4, 12, 5, 13, 6, 14, 7, 15), s);
     }
 }
+/* Emits the group and returns true when all its cells are below 16 (their
+ * OR has no other bit). */
 #define R32_SMALL_EMIT(NAME, BPP)                                                            \
-    static inline __attribute__((always_inline)) void R32(NAME)(                            \
-        uint8_t *restrict out, size_t pitch, const VU *x, const int s, int t0, int t1,       \
-        const bgi_v16 *restrict planes)                                                      \
+    static inline __attribute__((always_inline)) bool R32(NAME)(                            \
+        uint8_t *restrict out, size_t pitch, const VU *x, const int s, const R32(ptab) *tab) \
     {                                                                                        \
-        (void)t0;                                                                            \
-        (void)t1;                                                                            \
+        VU any = x[0];                                                                       \
+        _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) any |= x[k];                \
+        if (!R32_NONE(any, ~15u))                                                            \
+            return false;                                                                    \
         _Pragma("GCC unroll 4") for (int q = 0; q < GN / 16; q++) /* 16 a byte vector */     \
             R32(small_planes)(out + (size_t)q * 16 * BPP * (size_t)s, pitch, x + 16 / NV * q, \
-                              s, BPP, planes);                                               \
+                              s, BPP, tab);                                                  \
+        return true;                                                                         \
     }
 R32_SMALL_EMIT(small_emit4, 4)
 R32_SMALL_EMIT(small_emit2, 2)
 #undef R32_SMALL_EMIT
-#define R32_SMALL_SETUP const int t0 = 0, t1 = 0;
 #endif
 
 /*
@@ -294,6 +325,7 @@ R32_SMALL_EMIT(small_emit2, 2)
         const int s, const uint32_t *restrict dlut, const bgi_v16 *restrict planes)          \
     {                                                                                        \
         R32_SMALL_SETUP                                                                      \
+        bool small_first = false; /* the kind of the last group is tested first */           \
         int i = 0;                                                                           \
         for (; i + GN <= n; i += GN, out += (size_t)GN * (size_t)s * sizeof(T)) {               \
             const uint32_t *c = in + i;                                                      \
@@ -302,18 +334,19 @@ R32_SMALL_EMIT(small_emit2, 2)
             VU x[GN / NV];                                                                    \
             _Pragma("GCC unroll 8") for (int k = 0; k < GN / NV; k++)                         \
                 x[k] = R32(load)(c + k * NV);                                                \
+            if (small_first && R32(small_##EMIT)(out, pitch, x, s, &tab))                   \
+                continue;                                                                    \
             VU all = x[0];                                                                   \
             _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) all &= x[k];            \
             if (R32_ALL(all, BAREBGI_RGB_FLAG)) {                                            \
                 _Pragma("GCC unroll 8") for (int j = 0; j < GN / (L); j++)                    \
                     R32(EMIT)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch,               \
                               R32(CHUNK##_##PACK)(x + j * ((L) / NV)), s);                   \
+                small_first = false;                                                         \
                 continue;                                                                    \
             }                                                                                \
-            VU any = x[0]; /* only now: true-colour rows never need it */                    \
-            _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) any |= x[k];            \
-            if (R32_NONE(any, ~15u)) {                                                       \
-                R32(small_##EMIT)(out, pitch, x, s, t0, t1, planes);                         \
+            if (!small_first && R32(small_##EMIT)(out, pitch, x, s, &tab)) {                \
+                small_first = true;                                                          \
                 continue;                                                                    \
             }                                                                                \
             T v[GN];                                                                          \

@@ -336,6 +336,8 @@ BGI_EXPORT void bgi_setgraphmode(struct bgi *g, int mode)
     bool was_text = !g->graphics;
     if (was_text && g->display.ops->resume)
         g->display.ops->resume(&g->display);
+    if (was_text)
+        bgi_keys_leave_text(g);
     g->display.suspended = false;
     g->mode = mode;
     g->graphics = true;

@@ -94,6 +94,9 @@ bool bgi_env_size(int *w, int *h);
 /* keys.c: the bytes pushed back for getch (ungetch's one, or the one or
  * two bioskey(1) looked at) and pushing some back (at most two in all). */
 int bgi_getch_pushed(struct bgi *g, int bytes[2]);
+/* setgraphmode after restorecrtmode: the keys the evdev keyboard kept
+ * while the terminal was read in text mode are dropped (keys.c). */
+void bgi_keys_leave_text(struct bgi *g);
 void bgi_getch_push(struct bgi *g, const int *bytes, int n);
 
 /* palette.c */

@@ -97,6 +97,26 @@ static int tty_getch(void)
 static bgi_input text_input;
 static bool text_input_open;
 
+/* Keys come from the terminal itself in text mode: before initgraph, and
+ * after restorecrtmode, where the VT's keyboard is on again and its keys
+ * reach the terminal (cooked and echoing: read there, raw for the call, or
+ * getche and cgets would show every key twice and the shell would get them
+ * after the program). */
+static bool text_tty(const struct bgi *g)
+{
+    return (!g->opened || !g->graphics) && isatty(0) && !getenv("BGI_INPUT");
+}
+
+void bgi_keys_leave_text(struct bgi *g)
+{
+    if (!g->opened || !isatty(0) || getenv("BGI_INPUT"))
+        return;
+    /* what the evdev keyboard saw meanwhile was read from the terminal */
+    while (bgi_input_poll(&g->input, 0))
+        while (bgi_keyq_get(&g->input.q) >= 0)
+            ;
+}
+
 /* The queue to read: the context's in graphics, a text-mode one otherwise. */
 static bgi_input *input_of(struct bgi *g)
 {
@@ -174,7 +194,7 @@ BGI_EXPORT int bgi_getch(struct bgi *g)
     if (waiting >= 0)
         return waiting;
     fflush(stdout); /* a prompt printed before the key is read shows first */
-    if (!g->opened && isatty(0) && !getenv("BGI_INPUT"))
+    if (text_tty(g))
         return tty_getch();
     bgi_present(g, true);
     bgi_input *in = input_of(g);
@@ -194,7 +214,7 @@ BGI_EXPORT int bgi_kbhit(struct bgi *g)
     bgi_present(g, false);
     if (npushed > 0 || !bgi_keyq_empty(&tty_q)) /* the scan code of a text-mode getch waits */
         return 1;
-    if (!g->opened && isatty(0) && !getenv("BGI_INPUT")) {
+    if (text_tty(g)) {
         fflush(stdout); /* the prompt of a text-mode kbhit loop */
         return tty_fill(false);
     }

@@ -1,7 +1,8 @@
 /*
  * conio.c - conio.h. Keys come from the context's input queue; text goes to
- * stdout, with ANSI sequences for cursor and colour only when stdout is a
- * terminal (in pipes and tests the text stays plain).
+ * the DOS text layer in graphics mode on a real display, else to Turbo C's
+ * text screen on the terminal (textscreen.c: ANSI sequences only when
+ * stdout is a terminal; in pipes and tests the text stays plain).
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -12,12 +13,15 @@
 #include "conio.h"
 #include "graphics.h"
 #include "../bgi/internal.h"
+#include "textscreen.h"
 
 BGI_EXPORT int getche(void)
 {
+    /* Turbo C's getche is getch and putch: Enter echoes as CR (the cursor
+     * to the window's left edge), an extended key's 0 is not shown */
     int c = bgi_getch(bgi_current());
     if (c > 0) {
-        putchar(c == 13 ? '\n' : c);
+        putch(c);
         fflush(stdout);
     }
     return c;
@@ -25,11 +29,10 @@ BGI_EXPORT int getche(void)
 
 BGI_EXPORT int ungetch(int ch) { return bgi_ungetch(bgi_current(), ch); }
 
-static bool ansi(void) { return isatty(1); }
-
-/* In graphics mode on a real display the text goes to the DOS text layer.
- * stdout is flushed first, so what the program printf'd before lands before
- * what a conio call does. */
+/* In graphics mode on a real display the text goes to the DOS text layer,
+ * else to Turbo C's text screen on the terminal (textscreen.c). stdout is
+ * flushed first, so what the program printf'd before lands before what a
+ * conio call does. */
 static bgi_textlayer *layer(void)
 {
     struct bgi *g = bgi_current();
@@ -39,198 +42,77 @@ static bgi_textlayer *layer(void)
     return &g->textlayer;
 }
 
-/* The text cursor, 1-based and relative to the window, as conio's; the
- * window in 1-based screen cells (an 80x25 screen, as Turbo C's C80). */
-static int cur_x = 1, cur_y = 1;
-static int attr = 0x07;
-static int win_l = 1, win_t = 1, win_r = 80, win_b = 25;
-
-/* The terminal's cursor to the conio cursor. */
-static void place(void)
-{
-    if (ansi())
-        printf("\033[%d;%dH", win_t + cur_y - 1, win_l + cur_x - 1);
-}
-
 BGI_EXPORT void clrscr(void)
 {
-    if (layer()) {
+    if (layer())
         bgi_textlayer_clrscr(layer());
-        return;
-    }
-    if (ansi()) {
-        if (win_l == 1 && win_t == 1 && win_r == 80 && win_b == 25) {
-            fputs("\033[2J\033[H", stdout);
-        } else {
-            for (int y = win_t; y <= win_b; y++)
-                printf("\033[%d;%dH%*s", y, win_l, win_r - win_l + 1, "");
-        }
-    }
-    cur_x = cur_y = 1;
-    place();
-    fflush(stdout);
+    else
+        bgi_ts_clrscr();
 }
 
 BGI_EXPORT void clreol(void)
 {
-    if (layer()) {
+    if (layer())
         bgi_textlayer_clreol(layer());
-        return;
-    }
-    if (ansi()) {
-        printf("%*s", win_r - win_l + 1 - (cur_x - 1), "");
-        place();
-    }
-}
-
-/* delline/insline on a terminal: the lines from the cursor's to the
- * window's bottom, through a scrolling region (whole terminal lines). */
-static void shift_lines(const char *op)
-{
-    if (!ansi())
-        return;
-    printf("\033[%d;%dr\033[%d;1H%s\033[r", win_t + cur_y - 1, win_b, win_t + cur_y - 1, op);
-    place();
-    fflush(stdout);
+    else
+        bgi_ts_clreol();
 }
 
 BGI_EXPORT void delline(void)
 {
-    if (layer()) {
+    if (layer())
         bgi_textlayer_delline(layer());
-        return;
-    }
-    shift_lines("\033[M");
+    else
+        bgi_ts_delline();
 }
 
 BGI_EXPORT void insline(void)
 {
-    if (layer()) {
+    if (layer())
         bgi_textlayer_insline(layer());
-        return;
-    }
-    shift_lines("\033[L");
+    else
+        bgi_ts_insline();
 }
 
 BGI_EXPORT void window(int left, int top, int right, int bottom)
 {
-    if (layer()) {
-        if (!bgi_textlayer_window(layer(), left, top, right, bottom))
-            bgi_log_bug("window(%d, %d, %d, %d): not a rectangle on the screen, ignored", left, top,
-                        right, bottom);
-        return;
-    }
-    if (left < 1 || top < 1 || right > 80 || bottom > 25 || left > right || top > bottom) {
-        bgi_log_bug("window(%d, %d, %d, %d): not a rectangle on the 80x25 screen, ignored", left,
-                    top, right, bottom);
-        return;
-    }
-    win_l = left;
-    win_t = top;
-    win_r = right;
-    win_b = bottom;
-    cur_x = cur_y = 1;
-    place();
+    bool ok = layer() ? bgi_textlayer_window(layer(), left, top, right, bottom)
+                      : bgi_ts_window(left, top, right, bottom);
+    if (!ok)
+        bgi_log_bug("window(%d, %d, %d, %d): not a rectangle on the screen, ignored", left, top,
+                    right, bottom);
 }
 
 BGI_EXPORT void gotoxy(int x, int y)
 {
-    if (layer()) {
+    if (layer())
         bgi_textlayer_gotoxy(layer(), x, y);
-        return;
-    }
-    if (x < 1 || y < 1 || x > win_r - win_l + 1 || y > win_b - win_t + 1)
-        return; /* Borland ignores positions outside the window */
-    cur_x = x;
-    cur_y = y;
-    place();
+    else
+        bgi_ts_gotoxy(x, y);
 }
 
 BGI_EXPORT int wherex(void)
 {
-    return layer() ? bgi_textlayer_wherex(layer()) : cur_x;
+    return layer() ? bgi_textlayer_wherex(layer()) : bgi_ts_wherex();
 }
 BGI_EXPORT int wherey(void)
 {
-    return layer() ? bgi_textlayer_wherey(layer()) : cur_y;
+    return layer() ? bgi_textlayer_wherey(layer()) : bgi_ts_wherey();
 }
 
-static void apply_attr(void)
-{
-    if (!ansi())
-        return;
-    /* CGA colour order (blue=1, red=4) to ANSI's (red=1, blue=4). */
-    static const int ansi_of[8] = { 0, 4, 2, 6, 1, 5, 3, 7 };
-    int fg = attr & 15, bg = (attr >> 4) & 7;
-    printf("\033[0;%d;%dm", (fg & 8 ? 90 : 30) + ansi_of[fg & 7], 40 + ansi_of[bg]);
-}
-
-BGI_EXPORT void textcolor(int c)
-{
-    if (layer())
-        bgi_textlayer_textcolor(layer(), c & 15);
-    attr = (attr & 0x70) | (c & 0x8f);
-    apply_attr();
-}
-BGI_EXPORT void textbackground(int c)
-{
-    if (layer())
-        bgi_textlayer_textbackground(layer(), c & 7);
-    attr = (attr & 0x8f) | ((c & 7) << 4);
-    apply_attr();
-}
+/* One attribute for both screens (the text layer's and the terminal's), as
+ * DOS had one: textcolor and textbackground change their part of it. */
 BGI_EXPORT void textattr(int a)
 {
-    if (layer()) {
-        bgi_textlayer_textcolor(layer(), a & 15);
-        bgi_textlayer_textbackground(layer(), (a >> 4) & 7);
-    }
-    attr = a & 0xff;
-    apply_attr();
+    if (layer())
+        bgi_textlayer_textattr(layer(), a & 0xff);
+    bgi_ts_textattr(a); /* kept; the terminal gets it with its next text */
 }
-BGI_EXPORT void highvideo(void) { textcolor((attr & 15) | 8); }
-BGI_EXPORT void lowvideo(void) { textcolor(attr & 7); }
+BGI_EXPORT void textcolor(int c) { textattr((bgi_ts_attr() & 0x70) | (c & 0x8f)); }
+BGI_EXPORT void textbackground(int c) { textattr((bgi_ts_attr() & 0x8f) | ((c & 7) << 4)); }
+BGI_EXPORT void highvideo(void) { textcolor((bgi_ts_attr() & 0x8f) | 8); }
+BGI_EXPORT void lowvideo(void) { textcolor(bgi_ts_attr() & 0x87); }
 BGI_EXPORT void normvideo(void) { textattr(0x07); }
-
-/* Follows the cursor over text written to the terminal (conio's LF only
- * moves down; CR returns), wrapping and scrolling inside the window. */
-static void advance(const char *s)
-{
-    int w = win_r - win_l + 1, h = win_b - win_t + 1;
-    for (; *s; s++) {
-        if (*s == '\n') {
-            cur_y++;
-        } else if (*s == '\r') {
-            cur_x = 1;
-        } else if (*s == '\b') {
-            if (cur_x > 1)
-                cur_x--;
-        } else if (++cur_x > w) {
-            cur_x = 1;
-            cur_y++;
-        }
-        if (cur_y > h)
-            cur_y = h;
-    }
-}
-
-/* Text to the terminal. In a window smaller than the screen each character
- * is placed, so that lines wrap at the window's right edge. */
-static void emit(const char *s)
-{
-    if (!ansi() || (win_l == 1 && win_r == 80)) {
-        fputs(s, stdout);
-        advance(s);
-        return;
-    }
-    for (; *s; s++) {
-        char one[2] = { *s, 0 };
-        if (*s != '\n' && *s != '\r')
-            fputc(*s, stdout);
-        advance(one);
-        place();
-    }
-}
 
 BGI_EXPORT int cprintf(const char *fmt, ...)
 {
@@ -251,9 +133,9 @@ BGI_EXPORT int cprintf(const char *fmt, ...)
     if (n < 0 || !buf)
         return -1; /* EOF: a bad format, or no memory for the whole text */
     if (layer())
-        bgi_textlayer_write(layer(), buf, (size_t)n);
+        bgi_textlayer_cwrite(layer(), buf, (size_t)n);
     else
-        emit(buf);
+        bgi_ts_write(buf);
     if (buf != small)
         free(buf);
     return n;
@@ -263,35 +145,29 @@ BGI_EXPORT int cputs(const char *s)
 {
     if (!s)
         return EOF;
-    if (layer()) {
+    if (layer())
         return bgi_textlayer_cputs(layer(), s);
-    }
-    emit(s);
-    return 0;
+    bgi_ts_write(s);
+    size_t n = strlen(s);
+    return n ? (unsigned char)s[n - 1] : 0; /* the last character written, as Borland's */
 }
 
 BGI_EXPORT int putch(int c)
 {
     char s[2] = { (char)c, 0 };
-    if (layer()) {
+    if (layer())
         return bgi_textlayer_putch(layer(), c);
-    }
-    emit(s);
+    if (s[0])
+        bgi_ts_write(s);
     return c & 0xff;
 }
 
 BGI_EXPORT void textmode(int mode)
 {
     struct bgi *g = bgi_current();
-    if (mode != C80 && mode != LASTMODE)
-        bgi_log_debug("textmode(%d): only the 80x25 colour screen (C80) exists here", mode);
     if (g->graphics)
-        bgi_restorecrtmode(g);
-    win_l = win_t = 1;
-    win_r = 80;
-    win_b = 25;
-    textattr(0x07);
-    clrscr();
+        bgi_restorecrtmode(g); /* Turbo C's textmode leaves graphics too */
+    bgi_ts_textmode(mode);
 }
 
 BGI_EXPORT void _setcursortype(int type)
@@ -300,11 +176,10 @@ BGI_EXPORT void _setcursortype(int type)
         bgi_log_bug("_setcursortype(%d): not _NOCURSOR, _SOLIDCURSOR or _NORMALCURSOR", type);
         return;
     }
-    /* the graphics screen's text layer draws no cursor: only the terminal's */
-    if (ansi() && !layer()) {
-        fputs(type == _NOCURSOR ? "\033[?25l" : "\033[?25h", stdout);
-        fflush(stdout);
-    }
+    /* the graphics screen's text layer draws no cursor (as BGI's text in
+     * graphics mode): only the terminal's */
+    if (!layer())
+        bgi_ts_cursortype(type);
 }
 
 BGI_EXPORT void gettextinfo(struct text_info *r)
@@ -313,6 +188,7 @@ BGI_EXPORT void gettextinfo(struct text_info *r)
         return;
     bgi_textlayer *t = layer();
     memset(r, 0, sizeof *r);
+    bgi_ts_info(r);
     if (t) {
         r->winleft = (unsigned char)(t->wl + 1);
         r->wintop = (unsigned char)(t->wt + 1);
@@ -320,23 +196,18 @@ BGI_EXPORT void gettextinfo(struct text_info *r)
         r->winbottom = (unsigned char)(t->wb + 1);
         r->screenwidth = (unsigned char)(t->cols > 255 ? 255 : t->cols);
         r->screenheight = (unsigned char)(t->rows > 255 ? 255 : t->rows);
-    } else {
-        r->winleft = (unsigned char)win_l;
-        r->wintop = (unsigned char)win_t;
-        r->winright = (unsigned char)win_r;
-        r->winbottom = (unsigned char)win_b;
-        r->screenwidth = 80;
-        r->screenheight = 25;
     }
-    r->attribute = (unsigned char)attr;
+    r->attribute = (unsigned char)bgi_ts_attr();
     r->normattr = 0x07;
-    r->currmode = C80;
     r->curx = (unsigned char)wherex();
     r->cury = (unsigned char)wherey();
 }
 
 /* A line typed at the console, echoed, Backspace editing, at most max
- * characters; Enter (not stored) or the end of input ends it. */
+ * characters; Enter (not stored) or the end of input ends it. Enter echoes
+ * as CR only (the cursor back to the line's start, no new line), as DOS's
+ * buffered input (INT 21h function 0Ah) under Turbo C's cgets and the
+ * getche under its cscanf: programs print their own "\r\n" after. */
 static int read_line(char *buf, int max)
 {
     int n = 0;
@@ -372,7 +243,7 @@ static int read_line(char *buf, int max)
         putch(k);
     }
     buf[n] = 0;
-    cputs("\r\n");
+    putch('\r');
     return n;
 }
 
@@ -380,8 +251,16 @@ BGI_EXPORT char *cgets(char *str)
 {
     if (!str)
         return NULL;
+    /* str[0] counts the terminating NUL (Borland: "str must be at least
+     * str[0] plus 2 bytes long"; its example: 6 leaves room for 5
+     * characters), as DOS's count holds the CR */
     int max = (unsigned char)str[0];
-    int n = read_line(str + 2, max);
+    if (max == 0) {
+        bgi_log_bug("cgets: str[0] is 0, no room even for the terminating NUL; nothing read");
+        str[1] = 0;
+        return str + 2;
+    }
+    int n = read_line(str + 2, max - 1);
     str[1] = (char)n;
     return str + 2;
 }

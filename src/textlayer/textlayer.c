@@ -1,5 +1,6 @@
 /* textlayer.c - see textlayer.h. */
 #include <errno.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/types.h>
 
@@ -9,8 +10,26 @@
 #define CW 8
 #define CH 8
 
+static uint16_t attr_of(const bgi_textlayer *t)
+{
+    return (uint16_t)((t->fg & 15) | (t->bg & 7) << 4 | (t->blink ? 0x80 : 0));
+}
+
+/* The cells of columns c0..c1, rows r0..r1 (screen cells) become blanks
+ * of the current attribute, as a DOS clear or scroll leaves them. */
+static void cells_blank(bgi_textlayer *t, int c0, int r0, int c1, int r1)
+{
+    if (!t->cells)
+        return;
+    uint16_t blank = (uint16_t)(' ' | attr_of(t) << 8);
+    for (int r = r0; r <= r1 && r < t->rows; r++)
+        for (int c = c0; c <= c1 && c < t->cols; c++)
+            t->cells[(size_t)r * (size_t)t->cols + (size_t)c] = blank;
+}
+
 void bgi_textlayer_init(bgi_textlayer *t, const bgi_textlayer_host *host, int w, int h)
 {
+    uint16_t *cells = t->cells; /* a previous initgraph's, reused */
     memset(t, 0, sizeof *t);
     t->host = *host;
     t->cols = w / CW > 0 ? w / CW : 1;
@@ -19,6 +38,17 @@ void bgi_textlayer_init(bgi_textlayer *t, const bgi_textlayer_host *host, int w,
     t->bg = 0;
     t->wr = t->cols - 1;
     t->wb = t->rows - 1;
+    t->cells = realloc(cells, (size_t)t->cols * (size_t)t->rows * sizeof *t->cells);
+    if (!t->cells)
+        free(cells);
+    cells_blank(t, 0, 0, t->cols - 1, t->rows - 1);
+}
+
+int bgi_textlayer_cell(const bgi_textlayer *t, int col, int row)
+{
+    if (!t->cells || col < 0 || row < 0 || col >= t->cols || row >= t->rows)
+        return -1;
+    return t->cells[(size_t)row * (size_t)t->cols + (size_t)col];
 }
 
 static bgi_canvas *page(bgi_textlayer *t) { return t->host.page ? t->host.page(t->host.ctx) : NULL; }
@@ -48,6 +78,8 @@ static void glyph(bgi_textlayer *t, bgi_canvas *c, unsigned char ch)
             bgi_canvas_set(c, px + i, py + r, (bits & (0x80 >> i)) ? (bgi_cell)t->fg : (bgi_cell)t->bg);
     }
     bgi_canvas_damage(c, px, py, px + CW - 1, py + CH - 1);
+    if (t->cells && t->x < t->cols && t->y < t->rows)
+        t->cells[(size_t)t->y * (size_t)t->cols + (size_t)t->x] = (uint16_t)(ch | attr_of(t) << 8);
 }
 
 static unsigned char *row(bgi_canvas *c, int y) { return bgi_canvas_row_bytes(c, y); }
@@ -64,6 +96,21 @@ static void shift_rows(bgi_textlayer *t, bgi_canvas *c, int from, int to, int di
         y1 = c->h - 1;
     if (x0 > x1 || y0 > y1)
         return;
+    if (t->cells) {
+        size_t w = (size_t)(t->wr - t->wl + 1) * sizeof *t->cells;
+        int last = to < t->rows ? to : t->rows - 1;
+        if (dir > 0) {
+            for (int r = from; r < last; r++)
+                memmove(&t->cells[(size_t)r * (size_t)t->cols + (size_t)t->wl],
+                        &t->cells[(size_t)(r + 1) * (size_t)t->cols + (size_t)t->wl], w);
+            cells_blank(t, t->wl, last, t->wr, last);
+        } else {
+            for (int r = last; r > from; r--)
+                memmove(&t->cells[(size_t)r * (size_t)t->cols + (size_t)t->wl],
+                        &t->cells[(size_t)(r - 1) * (size_t)t->cols + (size_t)t->wl], w);
+            cells_blank(t, t->wl, from, t->wr, from);
+        }
+    }
     size_t cs = bgi_canvas_cell_size(c), n = (size_t)(x1 - x0 + 1) * cs;
     if (dir > 0) {
         for (int y = y0; y + CH <= y1; y++)
@@ -87,19 +134,33 @@ static void newline(bgi_textlayer *t, bgi_canvas *c)
     }
 }
 
-void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n)
+/* A line feed: down one row, column kept; scrolls at the window's bottom. */
+static void linefeed(bgi_textlayer *t, bgi_canvas *c)
+{
+    int x = t->x;
+    newline(t, c);
+    t->x = x;
+}
+
+/* crlf: stdio's \n (CR LF, as DOS's text-mode streams), else conio's (LF). */
+static void write_text(bgi_textlayer *t, const char *s, size_t n, bool crlf)
 {
     bgi_canvas *c = page(t);
     for (size_t i = 0; i < n; i++) {
         unsigned char ch = (unsigned char)s[i];
         switch (ch) {
-        case '\n': newline(t, c); continue;
+        case '\n':
+            if (crlf)
+                newline(t, c);
+            else
+                linefeed(t, c);
+            continue;
         case '\r': t->x = t->wl; continue;
         case '\b': if (t->x > t->wl) t->x--; continue;
         case '\a': continue;
         case '\t':
             do
-                bgi_textlayer_write(t, " ", 1);
+                write_text(t, " ", 1, crlf);
             while ((t->x - t->wl) % 8 != 0 && t->x != t->wl);
             continue;
         }
@@ -112,10 +173,14 @@ void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n)
         t->host.drawn(t->host.ctx);
 }
 
+void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n) { write_text(t, s, n, true); }
+void bgi_textlayer_cwrite(bgi_textlayer *t, const char *s, size_t n) { write_text(t, s, n, false); }
+
 void bgi_textlayer_clrscr(bgi_textlayer *t)
 {
     bgi_canvas *c = page(t);
     if (c) {
+        cells_blank(t, t->wl, t->wt, t->wr, t->wb);
         fill(c, t->wl * CW, t->wt * CH, (t->wr + 1) * CW - 1, (t->wb + 1) * CH - 1, (bgi_cell)t->bg);
         if (t->host.drawn)
             t->host.drawn(t->host.ctx);
@@ -129,6 +194,7 @@ void bgi_textlayer_clreol(bgi_textlayer *t)
     bgi_canvas *c = page(t);
     if (!c)
         return;
+    cells_blank(t, t->x, t->y, t->wr, t->y);
     fill(c, t->x * CW, t->y * CH, (t->wr + 1) * CW - 1, t->y * CH + CH - 1, (bgi_cell)t->bg);
     if (t->host.drawn)
         t->host.drawn(t->host.ctx);
@@ -177,20 +243,31 @@ void bgi_textlayer_insline(bgi_textlayer *t)
     if (t->host.drawn)
         t->host.drawn(t->host.ctx);
 }
-void bgi_textlayer_textcolor(bgi_textlayer *t, int color) { t->fg = color & 0x0f; } /* BLINK: none */
+/* BLINK (128) is kept in the cells' attributes; the pixels do not blink. */
+void bgi_textlayer_textcolor(bgi_textlayer *t, int color)
+{
+    t->fg = color & 0x0f;
+    t->blink = (color & 0x80) != 0;
+}
 void bgi_textlayer_textbackground(bgi_textlayer *t, int color) { t->bg = color & 0x07; }
+void bgi_textlayer_textattr(bgi_textlayer *t, int attr)
+{
+    t->fg = attr & 0x0f;
+    t->bg = (attr >> 4) & 0x07;
+    t->blink = (attr & 0x80) != 0;
+}
 
 int bgi_textlayer_putch(bgi_textlayer *t, int c)
 {
     char b = (char)c;
-    bgi_textlayer_write(t, &b, 1);
+    bgi_textlayer_cwrite(t, &b, 1);
     return c & 0xff;
 }
 
 int bgi_textlayer_cputs(bgi_textlayer *t, const char *s)
 {
     size_t n = strlen(s);
-    bgi_textlayer_write(t, s, n);
+    bgi_textlayer_cwrite(t, s, n);
     return n ? (unsigned char)s[n - 1] : 0;
 }
 

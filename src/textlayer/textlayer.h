@@ -23,6 +23,7 @@
 #define BAREBGI_TEXTLAYER_H
 
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "../canvas/canvas.h"
@@ -43,6 +44,12 @@ typedef struct bgi_textlayer {
     int x, y;       /* cursor, 0-based screen cells */
     int wl, wt, wr, wb; /* conio's window, 0-based screen cells, inclusive */
     int fg, bg;     /* textcolor, textbackground */
+    bool blink;     /* BLINK asked: kept in the cells' attributes, not drawn blinking */
+    /* What each cell shows, as a DOS text screen holds it: the character in
+     * the low byte, the attribute (fg | bg << 4 | blink << 7) in the high
+     * byte; cols * rows of them (NULL when there was no memory: then only
+     * the pixels are kept). For tests and gettextinfo-like questions. */
+    uint16_t *cells;
     /* the line being typed for a stdin read, and what is left of the last one */
     char line[512];
     int len, pos;
@@ -57,6 +64,14 @@ void bgi_textlayer_init(bgi_textlayer *t, const bgi_textlayer_host *host, int w,
  * others are CP437 glyphs on the background colour. Wraps and scrolls. */
 void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n);
 
+/* conio's output (cprintf, cputs, putch): as bgi_textlayer_write, except
+ * that \n only moves down a line (Turbo C's conio does not translate it
+ * into CR LF, unlike printf). */
+void bgi_textlayer_cwrite(bgi_textlayer *t, const char *s, size_t n);
+/* The cell at 0-based screen column col, row row: character | attribute
+ * << 8 (see cells), or -1 outside the screen or without cells. */
+int bgi_textlayer_cell(const bgi_textlayer *t, int col, int row);
+
 /* The conio calls (bgi room's conio wrappers call these in graphics mode). */
 void bgi_textlayer_clrscr(bgi_textlayer *t);
 void bgi_textlayer_clreol(bgi_textlayer *t);
@@ -65,6 +80,8 @@ int bgi_textlayer_wherex(const bgi_textlayer *t);
 int bgi_textlayer_wherey(const bgi_textlayer *t);
 void bgi_textlayer_textcolor(bgi_textlayer *t, int color);
 void bgi_textlayer_textbackground(bgi_textlayer *t, int color);
+/* textattr: foreground bits 0..3, background 4..6, BLINK bit 7. */
+void bgi_textlayer_textattr(bgi_textlayer *t, int attr);
 int bgi_textlayer_putch(bgi_textlayer *t, int c);
 /* window(): 1-based screen cells, inclusive; an invalid one is ignored
  * (returns false). The cursor goes to its top left. */

@@ -18,6 +18,8 @@
  *   bgiprobe crtcwatch FILE [CARD] keeps CARD (/dev/dri/card0) open, writes the scanned-out fb id to FILE
  *   bgiprobe planes CARD           prints "@@PLANES <fourcc>..." (sorted, each once): the
  *                                  formats CARD's primary planes take
+ *   bgiprobe conio | conio-memory | vcsa TAG [N]
+ *                                  conio.h on the console and its cells (conioscene.c)
  * Options before the command: --uid N --gid N (drop privileges first).
  */
 #include <errno.h>
@@ -33,6 +35,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "conioscene.h"
 #include "graphics.h"
 #include "guest_user.h"
 #include "display/cursor.h"
@@ -419,6 +422,12 @@ int main(int argc, char **argv)
             printf("%s|\n", bgi_cursor_shape[i]);
         return 0;
     }
+    if (strcmp(cmd, "conio") == 0)
+        return conio_run();
+    if (strcmp(cmd, "conio-memory") == 0)
+        return conio_memory();
+    if (strcmp(cmd, "vcsa") == 0 && arg)
+        return conio_vcsa(arg, a + 2 < argc ? argv[a + 2] : NULL);
     if (strcmp(cmd, "state") == 0)
         return cmd_state(arg);
     if (strcmp(cmd, "kboff") == 0)

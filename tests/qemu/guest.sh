@@ -229,6 +229,43 @@ crtmode() {
     check "crtmode-$be-state" "$TEXT_STATE" "$(bgiprobe state)"
 }
 
+# conio BACKEND: conio.h on tty1 (bgiprobe conio, conioscene.c), stdout
+# there: one scene in text mode, on the graphics screen's text layer, after
+# restorecrtmode and after closegraph. After each phase's marker the console's
+# cells (/dev/vcsa1, characters, attributes, cursor) go to the host, which
+# compares them with Turbo C's and the memory backend's (conio_check.py) and
+# looks at the cursor shape in a screendump (fbcon's blink off, so that it
+# stays drawn); the key x then ends the phase. The host types the scene's
+# keys ahead of each read: echo is off on tty1 meanwhile (a cooked tty
+# echoes keys typed between two reads, where DOS kept them unseen).
+conio() {
+    be=$1
+    rm -f /tmp/conio.out /tmp/conio.st
+    blink=/sys/class/graphics/fbcon/cursor_blink
+    [ -w $blink ] && echo 0 >$blink
+    # (stty in the shell that holds tty1 open: a VT's termios are reset
+    # when its last file is closed)
+    setsid -c sh -c "stty -echo; { BGI_BACKEND=$be bgiprobe conio; echo \$? >/tmp/conio.st; } 2>&1 >/dev/tty1 | \
+        tee /tmp/conio.out >$SERIAL" </dev/tty1 >/dev/tty1 2>&1 &
+    cpid=$!
+    for ph in text graphics crt closed; do
+        n=0 # up to 60 s a phase: the keys, initgraph under TCG
+        while ! grep -q "^@@CONIO $ph " /tmp/conio.out 2>/dev/null && [ $n -lt 1200 ]; do sleep 0.05; n=$((n + 1)); done
+        if grep -q "^@@CONIO $ph " /tmp/conio.out; then
+            bgiprobe vcsa $ph 1
+            host sendkey x
+        else
+            fail "conio-$be-$ph" "no @@CONIO $ph: $(tail -n 3 /tmp/conio.out)"
+            kill $cpid 2>/dev/null
+            break
+        fi
+    done
+    wait $cpid
+    check "conio-$be-status" 0 "$(cat /tmp/conio.st)"
+    check "conio-$be-state" "$TEXT_STATE" "$(bgiprobe state)"
+    [ -w $blink ] && echo 1 >$blink
+}
+
 # quit BACKEND: Ctrl+Alt+Backspace ends a program looping without kbhit.
 quit() {
     be=$1
@@ -523,6 +560,7 @@ for t in $TESTS; do
     labrestore-*) restore ${t#labrestore-} labdemo lab${t#labrestore-} "close term segv" ;;
     ask-*) ask ${t#ask-} ;;
     crtmode-*) crtmode ${t#crtmode-} ;;
+    conio-*) conio ${t#conio-} ;;
     quit-*) quit ${t#quit-} ;;
     ttyquit-*) ttyquit ${t#ttyquit-} ;;
     second-*) second ${t#second-} ;;

@@ -21,7 +21,7 @@ if not qemu_opt.disabled() and host_machine.cpu_family() in qemu_configs and hos
   if chafa_dep.found()
     probe_deps += dependency('chafa', static : true)
   endif
-  bgiprobe = executable('bgiprobe', 'bgiprobe.c',
+  bgiprobe = executable('bgiprobe', 'bgiprobe.c', 'conioscene.c',
     include_directories : [internal_inc, config_inc, public_inc],
     objects : libbarebgi_static.extract_all_objects(recursive : true),
     dependencies : probe_deps,

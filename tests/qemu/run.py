@@ -19,6 +19,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
 import shots  # noqa: E402  (PPM files and polling a screen, shared with tests/term)
+import conio_check  # noqa: E402  (the conio-* test: the console's cells, /dev/vcsa1)
 
 SKIP = 77
 STEPS = ["fill", "pageB", "damage1", "damage2"]
@@ -34,7 +35,7 @@ LAB_KEYS = {"shapes": (["up"], "0 72"), "palette": (["shift-a"], "65 -1"),
 # typed while "labdemo ask" waits for Esc, in the foreground of a shell on tty1
 LEAK = ["e", "c", "h", "o", "spc", "shift-l", "shift-e", "shift-a", "shift-k", "ret", "esc"]
 LEAK_CODES = "101 99 104 111 32 76 69 65 75 13 27"
-WANTKEYS = {"42": ["4", "2", "ret"], "ok": ["o", "k", "ret"]}
+WANTKEYS = {"42": ["4", "2", "ret"], "ok": ["o", "k", "ret"], "conio": conio_check.KEYS}
 # kiosk: (screen, key pressed on it). Screen k is the memory backend's k-th
 # --snapshot-dir snapshot (the screen before the k-th key read) for the same
 # keys; the last Esc quits the kiosk.
@@ -53,7 +54,7 @@ CONFIGS = {
         wait=["/dev/dri/card0", "/dev/fb0"], drm=1, sound=1,
         tests="show-auto show-drm show-drm1 show-fbdev restore-drm restore-fbdev repair-drm "
               "vt-drm vt-fbdev fallback-missing fallback-unreadable fallback-novt video-user "
-              "lab-drm lab-fbdev labrestore-drm ask-drm crtmode-drm quit-drm kiosk labfallback mouse-drm mouse-fbdev "
+              "lab-drm lab-fbdev labrestore-drm ask-drm crtmode-drm conio-drm quit-drm kiosk labfallback mouse-drm mouse-fbdev "
               "hotplug-drm syndrop-drm sound maxsize-drm maxsize-fbdev"),
     # 16 MB of video memory (QEMU's default) and a 1280x800 panel: the
     # preferred mode shows 640x480 at 1x, and the big modes leave no room
@@ -718,6 +719,7 @@ def main():
     cur_test = "-"
     mouse_at = (-1, -1)
     lab_fmt = "RGB565" if args.config == "vesa16" else "XRGB8888"
+    conio = conio_check.Conio(out, run_probe, result, vm, compare, lab_fmt)
     try:
         # generous: TCG on a loaded 2-core runner boots slowly
         for line in vm.lines(timeout=150):
@@ -861,6 +863,8 @@ def main():
                 # function 3 after the click: released, where the click was; function 0: installed, 2 buttons
                 got, want = " ".join(words[1:6]), f"0 {mouse_at[0]} {mouse_at[1]} 1 2"
                 result(got == want, f"int33-{cur_test}", f"got '{got}', want '{want}'")
+            elif tag in ("@@VROW", "@@VCSA", "@@CONIO"):
+                conio.line(words, cur_test.split("-")[-1])
             elif tag == "@@DONE":
                 done = True
                 break

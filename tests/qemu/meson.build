@@ -40,6 +40,9 @@ if not qemu_opt.disabled() and host_machine.cpu_family() in qemu_configs and hos
                liblab.extract_all_objects(recursive : true)],
     dependencies : probe_deps,
     link_args : ['-static'])
+  # the conio scene on the memory backend against Turbo C's cells (fast)
+  test('conio-memory', find_program('conio_memory.py'), args : [bgiprobe],
+    suite : 'textlayer', timeout : 60)
   qemu_runner = find_program('run.py')
   foreach cfg : qemu_configs[host_machine.cpu_family()]
     test('qemu-' + cfg, qemu_runner,

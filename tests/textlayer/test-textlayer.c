@@ -3,6 +3,7 @@
  * control characters, wrapping, scrolling, conio positions, the line editor
  * and printf/scanf through the replaced stdio streams.
  */
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -117,6 +118,29 @@ int main(void)
     CHECK(got2 == 1 && strcmp(w, "k") == 0);
     CHECK(shows(0, 0, 'x', 15, 0) && shows(1, 0, '=', 15, 0) && shows(2, 0, '4', 15, 0));
     CHECK(shows(0, 1, 'k', 15, 0));
+    /* conio's output: \n moves down only (Turbo C's cprintf does not make
+     * it CR LF; printf's stream does); the cells keep character and
+     * attribute, BLINK included, and move with delline */
+    CHECK(bgi_textlayer_window(&t, 1, 1, 80, 60));
+    bgi_textlayer_textattr(&t, 0x07);
+    bgi_textlayer_clrscr(&t);
+    bgi_textlayer_textattr(&t, 0x80 | 12 | 2 << 4);
+    bgi_textlayer_cwrite(&t, "ab\ncd", 5);
+    CHECK(bgi_textlayer_wherex(&t) == 5 && bgi_textlayer_wherey(&t) == 2);
+    CHECK(shows(2, 1, 'c', 12, 2));
+    CHECK(bgi_textlayer_cell(&t, 2, 1) == ('c' | 0xac << 8));
+    CHECK(bgi_textlayer_cell(&t, 0, 1) == (' ' | 0x07 << 8));
+    bgi_textlayer_write(&t, "\nx", 2); /* printf's \n: CR LF */
+    CHECK(bgi_textlayer_cell(&t, 0, 2) == ('x' | 0xac << 8));
+    bgi_textlayer_gotoxy(&t, 1, 1);
+    bgi_textlayer_delline(&t);
+    CHECK(bgi_textlayer_cell(&t, 2, 0) == ('c' | 0xac << 8) && shows(2, 0, 'c', 12, 2));
+    CHECK(bgi_textlayer_cell(&t, 0, 1) == ('x' | 0xac << 8));
+    CHECK(bgi_textlayer_cell(&t, 0, 59) == (' ' | 0xac << 8)); /* the new bottom line */
+    CHECK(bgi_textlayer_cell(&t, 80, 0) == -1 && bgi_textlayer_cell(&t, 0, -1) == -1);
+    bgi_textlayer_putch(&t, '\n'); /* putch too */
+    CHECK(bgi_textlayer_wherex(&t) == 1 && bgi_textlayer_wherey(&t) == 2);
+    free(t.cells);
     bgi_canvas_free(&page);
     return 0;
 }

@@ -23,7 +23,8 @@ extern "C" {
  * during the call, so scanf in between reads lines as usual); the scan code
  * of such a key still comes first if initgraph is called in between. */
 int getch(void);
-/* getche - getch with echo. */
+/* getche - getch, then the key shown as putch shows it (Enter: CR, the
+ * cursor back to the window's left edge; an extended key's 0: nothing). */
 int getche(void);
 /* kbhit - nonzero when a key is waiting (presents the screen first); before
  * initgraph, on a terminal, what has been typed counts. */
@@ -53,11 +54,15 @@ void textbackground(int newcolor);
 void textattr(int newattr);
 /* textmode - Turbo C's text modes; the window becomes the whole screen,
  * attributes normal, the screen is cleared. In graphics mode it leaves it
- * (restorecrtmode). Only the 80-column colour screen exists here: the
- * other modes are accepted as C80 (noted at debug level). */
+ * (restorecrtmode). The screen is 80x25 from the terminal's top left;
+ * C4350 makes it 80x50 where the terminal has 50 rows (else 25, said at
+ * info level); BW40/C40 are shown in 80 columns (said); LASTMODE selects
+ * the mode before the current one; anything else is C80 (a BUG: line). */
 enum text_modes { LASTMODE = -1, BW40 = 0, C40 = 1, BW80 = 2, C80 = 3, MONO = 7, C4350 = 64 };
 void textmode(int newmode);
-/* _setcursortype - hide or show the text cursor on a terminal. */
+/* _setcursortype - the terminal's text cursor: hidden, a block
+ * (_SOLIDCURSOR) or an underline (_NORMALCURSOR). The graphics screen's
+ * text layer draws no cursor. */
 #define _NOCURSOR 0
 #define _SOLIDCURSOR 1
 #define _NORMALCURSOR 2
@@ -71,11 +76,14 @@ struct text_info {
     unsigned char curx, cury;
 };
 void gettextinfo(struct text_info *r);
-/* cgets - str[0] is the most characters to read; reads a line with echo
- * (Backspace edits), stores its length in str[1] and the text from str[2]
- * (NUL-terminated); returns &str[2]. */
+/* cgets - str[0] is the buffer's size from str[2], the NUL included (so
+ * at most str[0] - 1 characters, as Borland's: str holds str[0] + 2
+ * bytes); reads a line with echo (Backspace edits, Enter echoes CR only),
+ * stores its length in str[1] and the text from str[2] (NUL-terminated);
+ * returns &str[2]. */
 char *cgets(char *str);
-/* cscanf - scanf on what is typed at the console, with echo. */
+/* cscanf - scanf on a line typed at the console, with echo (Enter echoes
+ * CR only, as Turbo C's getche-based cscanf). */
 int cscanf(const char *format, ...)
 #if defined(__GNUC__)
     __attribute__((format(scanf, 1, 2)))
@@ -84,6 +92,9 @@ int cscanf(const char *format, ...)
 void highvideo(void);
 void lowvideo(void);
 void normvideo(void);
+/* cprintf, cputs, putch - text at the cursor in the window, wrapping and
+ * scrolling inside it. \n only moves down a line (unlike printf, Turbo
+ * C's conio does not make it CR LF): write "\r\n". */
 int cprintf(const char *format, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))

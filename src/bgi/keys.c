@@ -10,6 +10,8 @@
 #include <errno.h>
 #include <poll.h>
 #include <termios.h>
+#include <linux/kd.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include "internal.h"
@@ -98,18 +100,26 @@ static bgi_input text_input;
 static bool text_input_open;
 
 /* Keys come from the terminal itself in text mode: before initgraph, and
- * after restorecrtmode, where the VT's keyboard is on again and its keys
- * reach the terminal (cooked and echoing: read there, raw for the call, or
- * getche and cgets would show every key twice and the shell would get them
- * after the program). */
+ * after restorecrtmode when stdin is a VT, where its keyboard is on again
+ * and its keys reach the terminal (cooked and echoing: read there, raw for
+ * the call, or getche and cgets would show every key twice and the shell
+ * would get them after the program). The terminal backend keeps reading
+ * its terminal through the input room. */
+static bool stdin_vt(void)
+{
+    int mode;
+    return ioctl(0, KDGETMODE, &mode) == 0;
+}
+
 static bool text_tty(const struct bgi *g)
 {
-    return (!g->opened || !g->graphics) && isatty(0) && !getenv("BGI_INPUT");
+    bool text = !g->opened || (!g->graphics && stdin_vt());
+    return text && isatty(0) && !getenv("BGI_INPUT");
 }
 
 void bgi_keys_leave_text(struct bgi *g)
 {
-    if (!g->opened || !isatty(0) || getenv("BGI_INPUT"))
+    if (!g->opened || !stdin_vt() || getenv("BGI_INPUT"))
         return;
     /* what the evdev keyboard saw meanwhile was read from the terminal */
     while (bgi_input_poll(&g->input, 0))

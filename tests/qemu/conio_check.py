@@ -60,9 +60,9 @@ def diff(got, want, what):
 
 
 class Conio:
-    def __init__(self, out, run_probe, result, vm, compare, fmt):
+    def __init__(self, out, run_probe, result, vm, screen_until, fmt):
         self.out, self.run_probe, self.result, self.vm = out, run_probe, result, vm
-        self.compare, self.fmt = compare, fmt
+        self.screen_until, self.fmt = screen_until, fmt
         self.rows = {}
         self.memory = None
         self.expect = load_expect()
@@ -98,12 +98,12 @@ class Conio:
             self.result((wx, wy) == ("73", "25"), f"conio-{be}-{phase}-where",
                         f"wherex/wherey {wx},{wy}, want 73,25")
             path = os.path.join(self.out, f"conio-{be}-{phase}.ppm")
-            self.shot[phase] = path if self.vm.screendump(path) else None
             if phase == "graphics":
                 _, _, ppm = self.memory_cells()
-                ok, msg = (self.compare(ppm, path, self.fmt) if self.shot[phase]
-                           else (False, "screendump never settled"))
+                ok, msg = self.screen_until(self.vm, path, lambda size: ppm, self.fmt, 15)
                 self.result(ok, f"screen-conio-{be}-graphics", msg)
+            else:
+                self.shot[phase] = path if self.vm.screendump(path) else None
         else:
             return False
         return True

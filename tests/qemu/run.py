@@ -719,7 +719,7 @@ def main():
     cur_test = "-"
     mouse_at = (-1, -1)
     lab_fmt = "RGB565" if args.config == "vesa16" else "XRGB8888"
-    conio = conio_check.Conio(out, run_probe, result, vm, compare, lab_fmt)
+    conio = conio_check.Conio(out, run_probe, result, vm, screen_until, lab_fmt)
     try:
         # generous: TCG on a loaded 2-core runner boots slowly
         for line in vm.lines(timeout=150):

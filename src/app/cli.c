@@ -13,14 +13,15 @@
 void usage(FILE *f)
 {
     fputs("usage: bgilab [COMMAND]\n"
-          "  (none)                  the kiosk on the console; without a display, renders\n"
-          "                          the gallery into ./bgilab-gallery/\n"
+          "  (none)                  the kiosk on the console or in the terminal; without\n"
+          "                          a display, renders the gallery into ./bgilab-gallery/\n"
           "  list                    the experiments, numbered as the lab manual\n"
           "  run NAME [--PARAM VALUE ...] [--trace [--format text|csv|markdown]]\n"
           "           [--out FILE.png] [--step K]\n"
           "                          one experiment: --trace prints the step table,\n"
           "                          --out renders the scene to a PNG (no display needed),\n"
-          "                          neither: the interactive view on the display;\n"
+          "                          neither: the interactive view on the display (the\n"
+          "                          console, or the terminal: sixel, kitty, text blocks);\n"
           "                          --step K: the scene at step K (0 is the first)\n"
           "  run NAME --help         the experiment's aim, method, parameters, questions\n"
           "  compare A B [--PARAM VALUE ...] [--out FILE.png]\n"

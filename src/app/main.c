@@ -18,24 +18,21 @@
 #include "app.h"
 #include "check.h"
 
-/* No subcommand: the kiosk when a real display opens, otherwise say why and
- * render the gallery, so that the command is useful over ssh and in CI too. */
+/* No subcommand: the kiosk when a real display opens, otherwise say why (as
+ * the interactive commands do, with what would show it on screen) and render
+ * the gallery, so that the command is useful in CI and from a pipe too. */
 static int default_action(void)
 {
-    int gd = DETECT, gm = 0;
-    initgraph(&gd, &gm, "");
-    int err = graphresult();
-    const char *backend = err == grOk ? bgi_backend_name() : NULL;
-    if (backend && strcmp(backend, "memory") != 0) {
-        int rc = kiosk_run(0, 0);
-        closegraph();
-        return rc;
+    if (open_screen("kiosk", "every experiment's scene is rendered into ./bgilab-gallery/", 1) == 0) {
+        const char *backend = bgi_backend_name();
+        if (backend && strcmp(backend, "memory") != 0) {
+            int rc = kiosk_run(0, 0);
+            closegraph();
+            return rc;
+        }
+        closegraph(); /* BGI_BACKEND=memory: the gallery, as asked */
     }
-    if (err == grOk)
-        closegraph();
-    printf("bgilab: no display to run the kiosk on (%s); rendering the gallery into "
-           "./bgilab-gallery/ instead\n",
-           err != grOk ? grapherrormsg(err) : "only the memory backend is available");
+    printf("bgilab: no display to run the kiosk on; rendering the gallery into ./bgilab-gallery/\n");
     return gallery("bgilab-gallery");
 }
 

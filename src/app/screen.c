@@ -22,9 +22,12 @@ static char probe_log[2048];
 
 static void collect(enum bgi_log_priority priority, const char *format, va_list args)
 {
-    (void)priority;
+    if (priority >= BGI_LOG_DEBUG)
+        return; /* each probe's "trying the next backend": its reason comes again */
     if (!strncmp(format, "input:", 6))
         return; /* where keys come from is no reason for a missing display */
+    if (!strncmp(format, "no display:", 11))
+        return; /* initgraph's BGI_SNAPSHOT hint: bgilab says what to do instead */
     size_t w = strlen(probe_log);
     if (w + 4 >= sizeof probe_log)
         return;
@@ -45,9 +48,12 @@ void no_display_help(FILE *f, const char *what, const char *instead, const char 
         fputs(".\n", f);
     if (instead)
         fprintf(f, "Without a display: %s.\n", instead);
-    fputs("To see it on screen: run it on a Linux text console (Ctrl+Alt+F3, log in), not over\n"
-          "ssh or in a desktop terminal. If /dev/dri/card0 or /dev/fb0 is there but cannot be\n"
-          "opened, join the groups that own the display and the keyboard, then log in again:\n"
+    fputs("To see it on screen: run it with its output on a terminal, not a pipe or a file. In a\n"
+          "desktop terminal, over ssh, in WSL or in tmux the picture is drawn in the terminal\n"
+          "(sixel, the kitty protocol or text blocks; TERM must not be dumb). On a Linux text\n"
+          "console (Ctrl+Alt+F3, log in) it fills the screen; if /dev/dri/card0 or /dev/fb0 is\n"
+          "there but cannot be opened, join the groups that own the display and the keyboard,\n"
+          "then log in again:\n"
           "  sudo usermod -aG video,input $USER\n",
           f);
 }

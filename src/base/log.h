@@ -15,4 +15,17 @@ void bgi_log(enum bgi_log_priority prio, const char *fmt, ...)
 /* Misuse by the program (bad argument the BGI tolerates): logged at debug level with "BUG: ". */
 #define bgi_log_bug(...) bgi_log(BGI_LOG_DEBUG, "BUG: " __VA_ARGS__)
 
+/*
+ * While a terminal shows the picture on the screen stderr writes to (the
+ * terminal backend), a line of the default handler would print into the
+ * picture. bgi_log_hold keeps the lines from then on, giving each to show
+ * (when not NULL: the backend puts it where the picture is not), and
+ * bgi_log_release writes them all to stderr once the terminal shows its
+ * normal screen again (closegraph, restorecrtmode, exit, a signal). A
+ * program's own log handler gets every line as always. bgi_log_release is
+ * async-signal-safe (the restore path of a signal calls it).
+ */
+void bgi_log_hold(void (*show)(const char *line, void *arg), void *arg);
+void bgi_log_release(void);
+
 #endif

@@ -62,6 +62,8 @@ typedef struct term {
     uint64_t last_us;
     uint64_t frame_us; /* at least this long between frames (BGI_TERM_FPS) */
     bool shown_once;
+    bool holds_log; /* stderr is this terminal: notices are held (log.c) */
+    char notice[256]; /* the last one, on the bottom row when free */
     char leave[200];
     struct sigaction old_winch;
 } term;
@@ -382,6 +384,46 @@ static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb)
 
 /* ---- the terminal's modes ---- */
 
+/* The last notice on the bottom row, when the picture leaves it free (pixel
+ * modes always do; symbols when the window is taller than the picture), cut
+ * at the window's width; control bytes shown as '?'. */
+static void draw_notice(term *t)
+{
+    const bgi_term_layout *L = &t->L;
+    if (!t->notice[0] || t->too_small || L->r0 + L->nr >= L->rows)
+        return;
+    GString *out = g_string_new(NULL);
+    emit_pos(t, out, 0, L->rows - 1);
+    g_string_append(out, "\033[0m\033[40m\033[37m\033[2K");
+    int shown = 0;
+    for (const unsigned char *p = (const unsigned char *)t->notice; *p; p++) {
+        bool starts_char = (*p & 0xC0) != 0x80;
+        if (starts_char && ++shown > L->cols - 1)
+            break;
+        g_string_append_c(out, *p < 0x20 || *p == 0x7f ? '?' : (char)*p);
+    }
+    g_string_append(out, "\033[0m\033[40m");
+    write_all(t->fd, out->str, out->len);
+    g_string_free(out, TRUE);
+}
+
+/* bgi_log_hold's show: a notice while the picture is up. */
+static void show_notice(const char *line, void *arg)
+{
+    term *t = arg;
+    snprintf(t->notice, sizeof t->notice, "%s", line);
+    draw_notice(t);
+}
+
+/* Is stderr this terminal (a notice written there would land in the
+ * picture)? /dev/tty, the controlling terminal, counts as this one. */
+static bool stderr_is(int fd)
+{
+    struct stat a, b;
+    return isatty(2) && fstat(2, &a) == 0 && fstat(fd, &b) == 0 &&
+           (a.st_rdev == b.st_rdev || a.st_rdev == makedev(5, 0));
+}
+
 static void enter_screen(term *t)
 {
     /* alternate screen, cursor hidden, no wrap (a full last column must not
@@ -390,12 +432,20 @@ static void enter_screen(term *t)
     if (t->pixel_mouse)
         put(t, "\033[?1016h");
     bgi_restore_tty_output(t->fd, t->leave);
+    /* notices wait for the normal screen (and show on the free bottom row) */
+    t->holds_log = stderr_is(t->fd);
+    t->notice[0] = '\0';
+    if (t->holds_log)
+        bgi_log_hold(show_notice, t);
 }
 
 static void leave_screen(term *t)
 {
     put(t, t->leave);
     bgi_restore_tty_output_done();
+    if (t->holds_log)
+        bgi_log_release();
+    t->holds_log = false;
 }
 
 /* The notice shown in the window while it is too small (and nothing else),
@@ -656,6 +706,7 @@ static void relayout(bgi_display *d, term *t)
     make_layout(t, d, cols, rows, cw, ch);
     put(t, t->L.mode == BGI_TERM_KITTY ? "\033_Ga=d,d=A\033\\\033[0m\033[40m\033[2J"
                                        : "\033[0m\033[40m\033[2J");
+    draw_notice(t);
 }
 
 static int term_present(bgi_display *d, const bgi_canvas *page, const uint32_t *lut, bgi_rect r,

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "restore.h"
+#include "../base/log.h"
 
 #define MAX_GRABS 32
 
@@ -39,6 +40,9 @@ void bgi_input_emergency_restore(void)
             break;
         done += n > 0 ? (size_t)n : 0;
     }
+    /* the notices held while the picture was shown, now on the normal screen */
+    if (ofd >= 0)
+        bgi_log_release();
     for (int i = 0; i < MAX_GRABS; i++) {
         int g = atomic_load(&R.grab[i]);
         if (g > 0)

@@ -166,7 +166,20 @@ has "run, no display" "$T/err" "bgilab run bresenham-line: no display to show it
 has "run, no display" "$T/err" "drm: $T/no-card: No such file or directory"
 has "run, no display" "$T/err" "bgilab run bresenham-line --out FILE.png draws the scene into a picture, --trace prints"
 has "run, no display" "$T/err" "sudo usermod -aG video,input"
+# the terminal backend exists: the help says so (not "not over ssh"), each
+# probe's reason once, without initgraph's BGI_SNAPSHOT hint (bgilab has --out)
+has "run, no display" "$T/err" "over ssh, in WSL or in tmux the picture is drawn in the terminal"
+has "run, no display" "$T/err" "term: standard output is not a terminal"
+hasnt "run, no display" "$T/err" "not over"
+hasnt "run, no display" "$T/err" "BGI_SNAPSHOT"
+lines "run, no display" "$T/err" "no-card" 1
 check "kiosk, no display" 1 nodisplay "$B" kiosk
+# no command, no display: the same help, then the gallery (the README's first command)
+check "no command, no display" 0 nodisplay env -C "$T" "$B"
+has "no command, no display" "$T/err" "over ssh, in WSL or in tmux the picture is drawn in the terminal"
+hasnt "no command, no display" "$T/err" "BGI_SNAPSHOT"
+has "no command, no display" "$T/out" "rendering the gallery into ./bgilab-gallery/"
+[ -s "$T/bgilab-gallery/bresenham-line.png" ] || { echo "FAIL: no command: no gallery"; fail=1; }
 has "kiosk, no display" "$T/err" "bgilab kiosk: no display to show it on:"
 check "compare, no display" 1 nodisplay "$B" compare dda-line
 has "compare, no display" "$T/err" "bgilab compare dda-line bresenham-line --out FILE.png"

@@ -69,11 +69,11 @@ def cells():
 shown = tmuxcells.shown
 
 
-def start(cols, rows, env=""):
+def start(cols, rows, env="", err=None):
     global SOCK
     SOCK = "barebgi-test-%d-%d" % (os.getpid(), cols * 1000 + len(failures) + int(time.time() * 1000) % 100000)
-    cmd = ("env TERMTEST_LOG=%s BGI_BACKEND=term COLORTERM=truecolor %s %s 2>%s/err; "
-           "echo EXITED $?; exec sh" % (LOG, env, SCENE, TMP))
+    cmd = ("env TERMTEST_LOG=%s BGI_BACKEND=term COLORTERM=truecolor %s %s %s; "
+           "echo EXITED $?; exec sh" % (LOG, env, SCENE, "2>" + TMP + "/err" if err is None else err))
     if os.path.exists(LOG):
         os.unlink(LOG)
     tmux("new-session", "-d", "-s", "s", "-x", str(cols), "-y", str(rows), cmd)
@@ -81,10 +81,10 @@ def start(cols, rows, env=""):
     return wait(lambda: any(l.startswith("ready") for l in log_lines()), 30)
 
 
-def picture_ok(c0, what):
-    """The scene's cells with the picture's box at column c0 of a 4x8-pixel-per-cell layout."""
+def picture_ok(c0, what, r0=0):
+    """The scene's cells with the picture's box at column c0 (row r0) of a 4x8-pixel-per-cell layout."""
     def got():
-        g = cells()
+        g = cells()[r0:]
         return g if len(g) >= 60 and all(len(r) >= c0 + 160 for r in g[:60]) else None
     g = None
     if wait(lambda: got() is not None and shown(got()[5][c0 + 155]) == EGA[15], 20):
@@ -149,6 +149,37 @@ def usable(what):
           "%s: a command typed afterwards runs" % what)
 
 
+NOTICE = "barebgi: readimagefile: no-such-image.png:"
+
+
+def notices():
+    """A library notice while the picture is shown, stderr the pane itself:
+    the picture's cells stay as they were, the notice is on the free bottom
+    row (160x64: the picture's 60 rows from row 2), and after the program
+    (q, and SIGTERM) it is on the normal screen in full."""
+    for how in ("q", "SIGTERM"):
+        what = "notice, then %s" % how
+        check(start(160, 64, err=""), "%s: the scene starts" % what)
+        picture_ok(0, what, r0=2)
+        before = cells()[:63]
+        tmux("send-keys", "-t", "s", "n")
+        check(wait(lambda: "key 110 0" in log_lines()), "%s: the key reached the program" % what)
+        bottom = lambda: "".join(ch for ch, _, _ in cells()[63]) if len(cells()) > 63 else ""
+        check(wait(lambda: bottom().startswith(NOTICE)), "%s: on the bottom row: %r" % (what, bottom()))
+        after = cells()[:63]
+        check(after == before, "%s: the picture's rows unchanged (%d rows differ)" %
+              (what, sum(1 for a, b in zip(before, after) if a != b)))
+        if how == "q":
+            tmux("send-keys", "-t", "s", "q")
+        else:
+            os.kill(int([l for l in log_lines() if l.startswith("pid")][0].split()[1]), signal.SIGTERM)
+        check(wait(lambda: "EXITED" in tmux("capture-pane", "-p", "-t", "s")), "%s: ended" % what)
+        screen = tmux("capture-pane", "-p", "-t", "s")
+        check(pane("#{alternate_on}") == "0" and NOTICE in screen,
+              "%s: the notice on the normal screen: %r" % (what, screen.strip()[-300:]))
+        tmux("kill-server", check_rc=False)
+
+
 try:
     check(start(160, 60), "160x60: the scene starts")
     picture_ok(0, "160x60")
@@ -170,6 +201,8 @@ try:
     check(keys == ["key 0 0", "key 72 0", "key 0 0", "key 59 0", "key 113 0"], "keys: %s" % keys)
     usable("after q")
     tmux("kill-server", check_rc=False)
+
+    notices()
 
     check(start(160, 60), "sigterm: the scene starts")
     pid = int([l for l in log_lines() if l.startswith("pid")][0].split()[1])

@@ -302,7 +302,9 @@ int main(int argc, char **argv)
     pthread_t th[2];
     pthread_create(&th[0], NULL, drain, &master);
     pthread_create(&th[1], NULL, drain, &pipe_rd);
-    printf("640x480 16-colour scene; pty of 120x45 cells of 6x13 pixels (symbols: 160x60 cells)\n");
+    printf("640x480 16-colour scene; pty of 120x45 cells of 6x13 pixels (symbols: 160x60 cells); "
+           "%ld cores online, chafa uses %d threads\n", sysconf(_SC_NPROCESSORS_ONLN),
+           chafa_get_n_actual_threads());
     time_convert(&g->pages[g->visual], bgi_palette_lut(g), scale);
     bench_mode("sixel", 120, 45, scale);
     /* chafa's worker threads (one per core by default) spread the work; one
@@ -314,6 +316,10 @@ int main(int argc, char **argv)
     chafa_set_n_threads(threads);
     bench_mode("kitty", 120, 45, scale);
     bench_mode("symbols", 160, 60, scale);
+    chafa_set_n_threads(1);
+    printf("(one chafa thread)\n");
+    bench_mode("symbols", 160, 60, scale);
+    chafa_set_n_threads(threads);
     bench_chafa("sixels", "108x37", png, scale);
     bench_chafa("sixels -c 240", "108x37", png, scale);
     bench_chafa("kitty", "108x37", png, scale);

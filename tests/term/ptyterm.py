@@ -300,6 +300,17 @@ t.type(b"p")
 check(t.wait_log("key 112"), "textlayer: the key")
 check(t.wait(lambda: b"\033[1;1H" in t.out[n:]), "textlayer: printf drew on the picture")
 check(b"hello" not in t.out[n:], "textlayer: not as terminal text")
+# scanf on the graphics screen: the typed digits echoed into the picture, not as text
+n = len(t.out)
+t.type(b"s")
+check(t.wait_log("key 115"), "textlayer scanf: the key")
+t.type(b"42\r")
+check(t.wait_log("scanf 42"), "textlayer scanf: 42 read: %s" % t.lines()[-3:])
+check(t.wait(lambda: b"\033[1;" in t.out[n:], 10),
+      "textlayer scanf: the echo drew on the picture's top row: %r" % t.out[n:][:200])
+# a lone Esc (no sequence follows) is Borland's 27
+t.type(b"\033")
+check(t.wait_log("key 27", 10), "lone Esc: key 27: %s" % t.lines()[-2:])
 t.type(b"q")
 t.finish()
 

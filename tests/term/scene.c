@@ -3,7 +3,7 @@
  * mouse clicks (getmouseclick, then mousex/mousey) reported to the file named by TERMTEST_LOG (one per line),
  * until 'q' ('p' prints on the graphics screen, 'r' restorecrtmode and
  * prints, 'g' back to graphics, 'c' crashes, 'n' logs a notice: readimagefile of a
- * file that is not there). "scene N" plays N animation frames
+ * file that is not there, 's' scanf of a number on the graphics screen). "scene N" plays N animation frames
  * (delay(1) each) first. On the 640x480 VGAHI canvas: 16 colour bars
  * across the top (40 x 120 each), a white frame, a filled red circle, a
  * yellow diagonal, and a green bar whose top edge is in the middle of a
@@ -83,6 +83,11 @@ int main(int argc, char **argv)
             restorecrtmode();
             printf("TEXTMODE\n");
             fflush(stdout);
+        } else if (c == 's') { /* the DOS text layer reads too */
+            int v = -1;
+            if (scanf("%d", &v) != 1)
+                v = -2;
+            note("scanf", v, 0);
         } else if (c == 'n') { /* a library notice while the picture is shown */
             readimagefile("no-such-image.png", 0, 0, 10, 10);
         } else if (c == 'c') { /* a crash */

@@ -7,8 +7,9 @@
  * term-layout.c. Pages are converted into an RGB frame in memory (the
  * converter every backend shares), and chafa encodes what changed: in sixel
  * and symbols mode only the damaged cells (a sixel band is placed at its
- * cell), in kitty and iTerm2 mode the whole picture (their images pile up
- * in the terminal's memory otherwise). At most one frame per refresh_ms: a
+ * cell), in kitty mode the damaged bands of a stack of images (each band
+ * replaces the image it covers), in iTerm2 mode the whole picture (its
+ * images pile up in the terminal's memory otherwise). At most one frame per refresh_ms: a
  * frame asked for sooner is held back (d->deferred) and sent by the next
  * present. The terminal's modes are undone on every way out through the
  * input room's restore path (restore.c).
@@ -40,6 +41,7 @@ extern char **environ;
 #define QUERY_TIMEOUT_MS 400
 #define SUB 8 /* chafa's symbol cell, in pixels each way */
 #define SMALL_AREA 16384 /* pixels chafa encodes on one thread (see encode_cells) */
+#define KITTY_BAND 4 /* cell rows per kitty image (see term_present) */
 
 typedef struct term {
     int fd;
@@ -320,8 +322,9 @@ static void downscale(term *t, int y0, int y1, int x0, int x1)
     }
 }
 
-/* Cells [ca..cb] x [ra..rb] of the picture's box, encoded, into out. */
-static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb)
+/* Cells [ca..cb] x [ra..rb] of the picture's box, encoded, into out; in
+ * kitty mode, replace: the image there before goes first. */
+static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb, bool replace)
 {
     const bgi_term_layout *L = &t->L;
     int nc = cb - ca + 1, nr = rb - ra + 1;
@@ -371,8 +374,8 @@ static void encode_cells(term *t, GString *out, int ca, int cb, int ra, int rb)
         chafa_canvas_draw_all_pixels(c, CHAFA_PIXEL_RGB8, px, nc * L->cell_w, c_h * c_cell_h,
                                      (int)t->frame_pitch);
         emit_pos(t, out, L->c0 + ca, L->r0 + ra);
-        if (L->mode == BGI_TERM_KITTY) /* the picture before goes (its memory too) */
-            g_string_append(out, "\033_Ga=d,d=A\033\\");
+        if (replace) /* the image under the cursor goes, its memory too */
+            g_string_append(out, "\033_Ga=d,d=C\033\\");
         GString *s = chafa_canvas_print(c, t->ti);
         g_string_append_len(out, s->str, (gssize)s->len);
         g_string_free(s, TRUE);
@@ -753,13 +756,32 @@ static int term_present(bgi_display *d, const bgi_canvas *page, const uint32_t *
         cb = (L->px + r.x1 * s + s - 1) / L->cell_w;
         ra = (L->py + r.y0 * s) / L->cell_h;
         rb = (L->py + r.y1 * s + s - 1) / L->cell_h;
+    } else if (L->mode == BGI_TERM_KITTY) {
+        /* a stack of images of KITTY_BAND cell rows: the damaged bands are
+         * replaced, the others stay (one image would be resent whole, 1.7 MB
+         * for a moving square; an image per row would put a small image on
+         * one thread each, see encode_cells) */
+        ca = 0;
+        cb = L->nc - 1;
+        ra = (L->py + r.y0 * L->scale) / L->cell_h / KITTY_BAND * KITTY_BAND;
+        rb = (L->py + r.y1 * L->scale + L->scale - 1) / L->cell_h;
     } else {
         ca = ra = 0;
         cb = L->nc - 1;
         rb = L->nr - 1;
     }
     GString *out = g_string_sized_new(4096);
-    encode_cells(t, out, ca, cb, ra, rb);
+    if (L->mode == BGI_TERM_KITTY) {
+        bool every = ra == 0 && rb >= L->nr - 1;
+        if (every) /* every image goes (their memory too), then the new stack */
+            g_string_append(out, "\033_Ga=d,d=A\033\\");
+        for (int b = ra; b <= rb && b < L->nr; b += KITTY_BAND) {
+            int last = b + KITTY_BAND - 1 < L->nr ? b + KITTY_BAND - 1 : L->nr - 1;
+            encode_cells(t, out, ca, cb, b, last, !every);
+        }
+    } else {
+        encode_cells(t, out, ca, cb, ra, rb, false);
+    }
     write_all(t->fd, out->str, out->len);
     g_string_free(out, TRUE);
     t->shown_once = true;

@@ -60,7 +60,7 @@ class Term:
             fcntl.ioctl(slave, termios.TIOCSCTTY, 0)
 
         self.err = open(self.errpath, "w")
-        self.out = b""
+        self.out = bytearray()  # grows by appends: MBs of kitty frames stay linear
         self.answer = answer
         self.delay_answer = delay_answer
         self.answered = False
@@ -329,6 +329,28 @@ for s in dcs:
 check(2 <= len(dcs) <= elapsed / 0.033 + 3, "anim: %d frames in %.2f s" % (len(dcs), elapsed))
 check(len(sizes) >= 2 and None not in sizes and max(sizes[1:]) * 10 < sizes[0],
       "anim: frames after the first are bands (%s of %s pixels)" % (sizes[1:4], sizes[0] if sizes else 0))
+
+# 12. kitty animation: the picture is a stack of images of 4 cell rows; a
+# frame after the first replaces only the bands it touches (the image under
+# the cursor deleted, d=C), the others stay; all go at the start and the end
+# (d=A). 100 frames: the first frame alone is 1.7 MB through the pty.
+t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "kitty"}, args=["100"])
+check(t.wait_log("ready", 90), "kitty anim: the animation plays")
+t.type(b"q")
+t.finish(60)
+imgs = [(m.start(), int(m.group(1)), int(m.group(2))) for m in
+        re.finditer(rb"\033_Ga=T,f=\d+,s=(\d+),v=(\d+)", t.out)]
+every = [m.start() for m in re.finditer(rb"\033_Ga=d,d=A\033", t.out)]
+replaced = [m.start() for m in re.finditer(rb"\033_Ga=d,d=C\033", t.out)]
+first = [i for i in imgs if not replaced or i[0] < replaced[0]]
+# xterm 120x45 cells of 6x13: the 640x480 picture's box is 108x38 cells, 10 bands
+check(len(imgs) > 10 and all(w == 648 for _, w, _ in imgs) and imgs[0][2] == 52,
+      "kitty anim: images of the box's width, 4 rows (52 pixels) high: %s" % imgs[:3])
+check(len(first) == 10 and len(replaced) >= 2 and len(replaced) == len(imgs) - len(first),
+      "kitty anim: the first frame is 10 bands, each later image replaces one (%d, %d of %d)" %
+      (len(first), len(replaced), len(imgs)))
+check(len(every) == 2 and every[0] < imgs[0][0] and every[1] > imgs[-1][0] and t.out.endswith(LEAVE),
+      "kitty anim: all images deleted before the first frame and at the end (%d)" % len(every))
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -41,10 +41,20 @@ typedef struct drm_out {
 /* Finds a card (BGI_DRM_DEVICE or the first /dev/dri/card* with dumb buffers
  * and a connected connector), the mode for a w x h picture (BGI_MODE=WxH, or
  * the preferred one unless it shows the picture at 1x: see pick_mode), a
- * CRTC and the pixel format the primary plane takes. Fills o (fd open,
+ * CRTC and the pixel format the primary plane takes (BGI_DRM_FORMAT, or
+ * bgi_drm_choose_format's choice). Fills o (fd open,
  * master held, the connector's modes copied). Returns 0 or a negative errno
  * with one line in why[]. */
 int bgi_drm_setup(drm_out *o, int w, int h, char *why, size_t whylen);
+/* The pixel format for a primary plane that takes formats[0..n-1] (known:
+ * false when the driver gave no plane list): with want (BGI_DRM_FORMAT's
+ * value, NULL or "" for none) that format, else XRGB8888 when the plane takes
+ * it, else RGB565 (a 16-bit-only driver), else XBGR8888, else XRGB8888 (the
+ * driver refuses it when the framebuffer is added, with its reason). Sets
+ * *fourcc. BGI_PIX_NONE with one line in why[] when want names none of
+ * XRGB8888, RGB565, XBGR8888 (any case), or the plane does not take it. */
+bgi_pixfmt bgi_drm_choose_format(const uint32_t *formats, size_t n, bool known, const char *want,
+                                 uint32_t *fourcc, char *why, size_t whylen);
 /* Sets o->mode to the largest of the connector's modes smaller than it that
  * still holds the w x h picture at 1x; false when there is none. */
 bool bgi_drm_smaller_mode(drm_out *o, int w, int h);

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 static const char *errno_hint(int e)
@@ -159,22 +160,88 @@ static uint32_t pick_crtc(int fd, const drmModeRes *res, const drmModeConnector 
     return 0;
 }
 
-/* The primary plane of the CRTC decides: XRGB8888 when it takes it, else RGB565. */
-static void pick_format(drm_out *o, const drmModeRes *res)
+/* Our formats a primary plane may take, in the order we prefer them when
+ * nothing is asked: XRGB8888 is what nearly every driver takes and the
+ * converter's fastest row; RGB565 is what 16-bit-only scanout (small SPI
+ * panels, vc4's fbdev default) takes; XBGR8888 last. */
+static const struct {
+    uint32_t fourcc;
+    bgi_pixfmt fmt;
+} drm_formats[] = {
+    { DRM_FORMAT_XRGB8888, BGI_PIX_XRGB8888 },
+    { DRM_FORMAT_RGB565, BGI_PIX_RGB565 },
+    { DRM_FORMAT_XBGR8888, BGI_PIX_XBGR8888 },
+};
+enum { N_DRM_FORMATS = sizeof drm_formats / sizeof drm_formats[0] };
+
+static bool plane_takes(const uint32_t *formats, size_t n, uint32_t fourcc)
 {
-    o->fourcc = DRM_FORMAT_XRGB8888;
-    o->fmt = BGI_PIX_XRGB8888;
+    for (size_t i = 0; i < n; i++)
+        if (formats[i] == fourcc)
+            return true;
+    return false;
+}
+
+bgi_pixfmt bgi_drm_choose_format(const uint32_t *formats, size_t n, bool known, const char *want,
+                                 uint32_t *fourcc, char *why, size_t whylen)
+{
+    if (want && *want) {
+        for (int i = 0; i < N_DRM_FORMATS; i++) {
+            if (strcasecmp(want, bgi_pixfmt_name(drm_formats[i].fmt)) != 0)
+                continue;
+            /* without the plane's list, trust the user: adding the
+             * framebuffer says it if the driver does not take it */
+            if (known && !plane_takes(formats, n, drm_formats[i].fourcc)) {
+                size_t k = (size_t)snprintf(why, whylen,
+                                            "BGI_DRM_FORMAT=%s: the display's primary plane does "
+                                            "not take it (it takes:", want);
+                for (size_t j = 0; j < n && k + 6 < whylen; j++) {
+                    char cc[5];
+                    for (int b = 0; b < 4; b++) {
+                        char c = (char)(formats[j] >> (8 * b) & 0xff);
+                        cc[b] = c > ' ' && c < 127 ? c : '?';
+                    }
+                    cc[4] = '\0';
+                    k += (size_t)snprintf(why + k, whylen - k, " %s", cc);
+                }
+                if (k + 1 < whylen)
+                    snprintf(why + k, whylen - k, ")");
+                return BGI_PIX_NONE;
+            }
+            *fourcc = drm_formats[i].fourcc;
+            return drm_formats[i].fmt;
+        }
+        snprintf(why, whylen, "BGI_DRM_FORMAT=%s: expected XRGB8888, RGB565 or XBGR8888", want);
+        return BGI_PIX_NONE;
+    }
+    for (int i = 0; known && i < N_DRM_FORMATS; i++)
+        if (plane_takes(formats, n, drm_formats[i].fourcc)) {
+            *fourcc = drm_formats[i].fourcc;
+            return drm_formats[i].fmt;
+        }
+    /* no list, or none of ours: XRGB8888, which adding the framebuffer
+     * then accepts or refuses with the driver's reason */
+    *fourcc = DRM_FORMAT_XRGB8888;
+    return BGI_PIX_XRGB8888;
+}
+
+/* The format of the primary plane of the CRTC (bgi_drm_choose_format), with
+ * BGI_DRM_FORMAT. False with why[] when that asks for what the plane does not
+ * take or names no format. */
+static bool pick_format(drm_out *o, const char *path, const drmModeRes *res, char *why,
+                        size_t whylen)
+{
+    uint32_t formats[64];
+    size_t n = 0;
+    bool known = false;
     int crtc_index = -1;
     for (int j = 0; j < res->count_crtcs; j++)
         if (res->crtcs[j] == o->crtc_id)
             crtc_index = j;
-    if (crtc_index < 0 || drmSetClientCap(o->fd, DRM_CLIENT_CAP_UNIVERSAL_PLANES, 1) != 0)
-        return;
-    drmModePlaneRes *pr = drmModeGetPlaneResources(o->fd);
-    if (!pr)
-        return;
-    bool xrgb = false, rgb565 = false, xbgr = false, found = false;
-    for (uint32_t i = 0; i < pr->count_planes && !found; i++) {
+    drmModePlaneRes *pr = NULL;
+    if (crtc_index >= 0 && drmSetClientCap(o->fd, DRM_CLIENT_CAP_UNIVERSAL_PLANES, 1) == 0)
+        pr = drmModeGetPlaneResources(o->fd);
+    for (uint32_t i = 0; pr && i < pr->count_planes && !known; i++) {
         drmModePlane *p = drmModeGetPlane(o->fd, pr->planes[i]);
         if (!p)
             continue;
@@ -189,26 +256,24 @@ static void pick_format(drm_out *o, const drmModeRes *res)
         }
         drmModeFreeObjectProperties(props);
         if (primary && (p->possible_crtcs & (1u << crtc_index))) {
-            found = true;
-            for (uint32_t f = 0; f < p->count_formats; f++) {
-                xrgb |= p->formats[f] == DRM_FORMAT_XRGB8888;
-                rgb565 |= p->formats[f] == DRM_FORMAT_RGB565;
-                xbgr |= p->formats[f] == DRM_FORMAT_XBGR8888;
-            }
+            known = true;
+            for (uint32_t f = 0; f < p->count_formats && n < sizeof formats / sizeof formats[0]; f++)
+                formats[n++] = p->formats[f];
         }
         drmModeFreePlane(p);
     }
-    drmModeFreePlaneResources(pr);
-    drmSetClientCap(o->fd, DRM_CLIENT_CAP_UNIVERSAL_PLANES, 0);
-    if (!found || xrgb)
-        return;
-    if (rgb565) {
-        o->fourcc = DRM_FORMAT_RGB565;
-        o->fmt = BGI_PIX_RGB565;
-    } else if (xbgr) {
-        o->fourcc = DRM_FORMAT_XBGR8888;
-        o->fmt = BGI_PIX_XBGR8888;
+    if (pr) {
+        drmModeFreePlaneResources(pr);
+        drmSetClientCap(o->fd, DRM_CLIENT_CAP_UNIVERSAL_PLANES, 0);
     }
+    char own[200];
+    o->fmt = bgi_drm_choose_format(formats, n, known, getenv("BGI_DRM_FORMAT"), &o->fourcc, own,
+                                   sizeof own);
+    if (o->fmt == BGI_PIX_NONE) {
+        snprintf(why, whylen, "%s: %s", path, own);
+        return false;
+    }
+    return true;
 }
 
 /* Tries one card. Returns 0 (o filled, fd kept) or a negative errno with why[]. */
@@ -245,6 +310,8 @@ static int try_card(drm_out *o, const char *path, int w, int h, char *why, size_
                 rc = -EINVAL;
             } else if (!(o->crtc_id = pick_crtc(fd, res, c))) {
                 snprintf(why, whylen, "%s: no CRTC for the connected display", path);
+            } else if (!pick_format(o, path, res, why, whylen)) {
+                rc = -EINVAL;
             } else if (!(o->modes = malloc((size_t)c->count_modes * sizeof *o->modes))) {
                 snprintf(why, whylen, "out of memory");
                 rc = -ENOMEM;
@@ -252,7 +319,6 @@ static int try_card(drm_out *o, const char *path, int w, int h, char *why, size_
                 memcpy(o->modes, c->modes, (size_t)c->count_modes * sizeof *o->modes);
                 o->nmodes = c->count_modes;
                 o->conn_id = c->connector_id;
-                pick_format(o, res);
                 rc = 0;
             }
         }

@@ -512,6 +512,15 @@ for t in $TESTS; do
     show-fbdev) show fbdev fbdev ;;
     show-auto) show auto auto ;;
     show-fb16) show fbdev fb16 BGI_FBDEV=/dev/fb1 ;;
+    show-drm565)
+        # DRM dumb buffers at 16 bpp (BGI_DRM_FORMAT=RGB565) on cirrus, card2:
+        # what a driver whose planes take RGB565 but not XRGB8888 gets (no
+        # QEMU device is one; test-drmformat checks that choice). virtio-gpu
+        # (card1) takes only XRGB8888: refused with what it takes.
+        show drm drm565 BGI_DRM_DEVICE=/dev/dri/card2 BGI_DRM_FORMAT=RGB565
+        which_test drm565-refused memory \
+            "drm: /dev/dri/card1: BGI_DRM_FORMAT=RGB565: the display's primary plane does not take it (it takes: XR24)" \
+            env BGI_DRM_DEVICE=/dev/dri/card1 BGI_DRM_FORMAT=RGB565 BGI_FBDEV=/dev/null bgiprobe which ;;
     restore-*) restore ${t#restore-} ;;
     repair-*) repair ${t#repair-} ;;
     vt-*) vtswitch ${t#vt-} ;;

@@ -78,15 +78,15 @@ CONFIGS = {
         append="", mods=["vgem", "virtio_pci", "virtio_gpu", "virtio_input", "cirrus"],
         wait=["/dev/dri/card1", "/dev/dri/card2", "/dev/fb0", "/dev/fb1", "/dev/input/event0"],
         drm=1, card="/dev/dri/card1",
-        tests="cards planes show-auto show-drm show-fbdev show-fb16 restore-drm restore-fbdev lab-drm "
+        tests="cards planes show-auto show-drm show-fbdev show-fb16 show-drm565 restore-drm restore-fbdev lab-drm "
               "labrestore-drm cards-unconnected",
         # the display device a show TAG's screendumps come from (else the first)
-        dumps={"fb16": "vga1", "cirrus": "vga1"},
+        dumps={"fb16": "vga1", "cirrus": "vga1", "drm565": "vga1"},
         # the pixel format the backend must choose: virtio-gpu's planes take only
         # XRGB8888; cirrus' fbdev is RGB565; its planes take RGB565, RGB888 and
-        # XRGB8888 (XRGB8888 preferred)
+        # XRGB8888 (XRGB8888 preferred; drm565 asks for RGB565 there)
         formats={"auto": "XRGB8888", "drm": "XRGB8888", "fbdev": "XRGB8888", "fb16": "RGB565",
-                 "cirrus": "XRGB8888"}),
+                 "cirrus": "XRGB8888", "drm565": "RGB565"}),
     "virtio": dict(
         qemu=["-device", "virtio-gpu-pci"], append="", mods=["virtio_pci", "virtio_gpu"],
         wait=["/dev/dri/card0", "/dev/fb0"], drm=1,
@@ -887,7 +887,7 @@ def check_shot(name, backend, fmt, geo, scale, ox, oy, path, out, expect, result
         if geo != f"{w}x{h}":
             ok, msg = False, f"backend says {geo}, screen is {w}x{h}; " + msg
         want_backend = {"drm": "drm", "drm1": "drm", "fbdev": "fbdev", "fb16": "fbdev",
-                        "cirrus": "drm"}.get(parts[0])
+                        "cirrus": "drm", "drm565": "drm"}.get(parts[0])
         if parts[0] == "auto":
             want_backend = "drm" if config in ("bochs", "virtio", "arm64") else "fbdev"
         if want_backend and backend != want_backend:

@@ -11,6 +11,8 @@ bgilab_sources += files('args.c')
 # the kiosk's settings file (systemd/kiosk.conf installs there)
 kiosk_conf_path = get_option('prefix') / get_option('sysconfdir') / 'bgilab' / 'kiosk.conf'
 bgilab_c_args = ['-DBAREBGI_NO_WINBGIM_KEYS', '-DBGILAB_KIOSK_CONF="' + kiosk_conf_path + '"']
+# the no-display help tells of the terminal only when the library has that backend
+bgilab_c_args += '-DBGILAB_HAVE_TERM=' + (chafa_dep.found() ? '1' : '0')
 bgilab = executable('bgilab', bgilab_sources,
   c_args : bgilab_c_args,
   include_directories : [lab_inc],

@@ -48,11 +48,19 @@ void no_display_help(FILE *f, const char *what, const char *instead, const char 
         fputs(".\n", f);
     if (instead)
         fprintf(f, "Without a display: %s.\n", instead);
+#if BGILAB_HAVE_TERM
     fputs("To see it on screen: run it with its output on a terminal, not a pipe or a file. In a\n"
           "desktop terminal, over ssh, in WSL or in tmux the picture is drawn in the terminal\n"
           "(sixel, the kitty protocol or text blocks; TERM must not be dumb). On a Linux text\n"
-          "console (Ctrl+Alt+F3, log in) it fills the screen; if /dev/dri/card0 or /dev/fb0 is\n"
-          "there but cannot be opened, join the groups that own the display and the keyboard,\n"
+          "console (Ctrl+Alt+F3, log in) it fills the screen; if /dev/dri/card0 or /dev/fb0 is\n",
+          f);
+#else
+    fputs("To see it on screen: this build has no terminal backend (barebgi was built without\n"
+          "libchafa), so nothing is drawn in a desktop terminal or over ssh. On a Linux text\n"
+          "console (Ctrl+Alt+F3, log in) it fills the screen; if /dev/dri/card0 or /dev/fb0 is\n",
+          f);
+#endif
+    fputs("there but cannot be opened, join the groups that own the display and the keyboard,\n"
           "then log in again:\n"
           "  sudo usermod -aG video,input $USER\n",
           f);

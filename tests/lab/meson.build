@@ -11,7 +11,7 @@ endforeach
 # bgilab as a target (not a path): meson then gives the scripts its exe_wrapper
 # (MESON_EXE_WRAPPER) in a cross build, tests/exewrap.sh
 test('test_cli', find_program('test_cli.sh'),
-  args : [bgilab, meson.current_source_dir() / 'golden.txt'],
+  args : [bgilab, meson.current_source_dir() / 'golden.txt', chafa_dep.found() ? 'term' : 'noterm'],
   depends : bgilab, suite : 'lab', timeout : 60)
 test('test_cli_input', find_program('test_cli_input.sh'), args : [bgilab],
   depends : bgilab, suite : 'lab', timeout : 60)

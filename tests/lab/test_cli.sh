@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_cli.sh BGILAB GOLDEN - the bgilab command line: exit statuses, messages,
+# test_cli.sh BGILAB GOLDEN [term|noterm] - the bgilab command line: exit statuses, messages,
 # traces, PNG output, gallery, golden checksums of every default scene.
 # Regenerate the goldens after an intended change of a scene:
 #   LAB_UPDATE_GOLDEN=1 meson test -C build test_cli
@@ -7,6 +7,7 @@
 set -u
 B=$1
 GOLDEN=$2
+TERM_BACKEND=${3:-term}   # noterm: a build without libchafa (the arm64 cross build)
 export BGI_BACKEND=memory
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
@@ -168,15 +169,25 @@ has "run, no display" "$T/err" "bgilab run bresenham-line --out FILE.png draws t
 has "run, no display" "$T/err" "sudo usermod -aG video,input"
 # the terminal backend exists: the help says so (not "not over ssh"), each
 # probe's reason once, without initgraph's BGI_SNAPSHOT hint (bgilab has --out)
-has "run, no display" "$T/err" "over ssh, in WSL or in tmux the picture is drawn in the terminal"
-has "run, no display" "$T/err" "term: standard output is not a terminal"
+if [ "$TERM_BACKEND" = term ]; then
+    has "run, no display" "$T/err" "over ssh, in WSL or in tmux the picture is drawn in the terminal"
+    has "run, no display" "$T/err" "term: standard output is not a terminal"
+else
+    has "run, no display" "$T/err" "this build has no terminal backend"
+    hasnt "run, no display" "$T/err" "drawn in the terminal"
+    hasnt "run, no display" "$T/err" "term:"
+fi
 hasnt "run, no display" "$T/err" "not over"
 hasnt "run, no display" "$T/err" "BGI_SNAPSHOT"
 lines "run, no display" "$T/err" "no-card" 1
 check "kiosk, no display" 1 nodisplay "$B" kiosk
 # no command, no display: the same help, then the gallery (the README's first command)
 check "no command, no display" 0 nodisplay env -C "$T" "$B"
-has "no command, no display" "$T/err" "over ssh, in WSL or in tmux the picture is drawn in the terminal"
+if [ "$TERM_BACKEND" = term ]; then
+    has "no command, no display" "$T/err" "over ssh, in WSL or in tmux the picture is drawn in the terminal"
+else
+    has "no command, no display" "$T/err" "this build has no terminal backend"
+fi
 hasnt "no command, no display" "$T/err" "BGI_SNAPSHOT"
 has "no command, no display" "$T/out" "rendering the gallery into ./bgilab-gallery/"
 [ -s "$T/bgilab-gallery/bresenham-line.png" ] || { echo "FAIL: no command: no gallery"; fail=1; }

@@ -61,3 +61,14 @@ def poll(take, judge, timeout=15, interval=0.25):
         if time.monotonic() >= end:
             return ok, msg, pic
         time.sleep(interval)
+
+
+def wait(pred, timeout=30, interval=0.1):
+    """True once pred() is true, polled every interval seconds; after
+    timeout seconds, pred()'s last answer."""
+    end = time.time() + timeout
+    while time.time() < end:
+        if pred():
+            return True
+        time.sleep(interval)
+    return pred()

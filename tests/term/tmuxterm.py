@@ -17,6 +17,9 @@ import time
 
 import tmuxcells
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
+import shots  # noqa: E402
+
 if not shutil.which("tmux"):
     print("tmux not installed: skipped")
     sys.exit(77)
@@ -54,12 +57,7 @@ def log_lines():
 
 
 def wait(pred, timeout=30):
-    end = time.time() + timeout
-    while time.time() < end:
-        if pred():
-            return True
-        time.sleep(0.05)
-    return pred()
+    return shots.wait(pred, timeout, interval=0.05)
 
 
 def cells():

@@ -45,13 +45,7 @@ class Checks:
         sys.exit(1 if self.failures else 0)
 
 
-def wait(pred, timeout=30):
-    end = time.time() + timeout
-    while time.time() < end:
-        if pred():
-            return True
-        time.sleep(0.1)
-    return pred()
+wait = shots.wait  # the scripts that import this module call xterminal.wait
 
 
 def read(path):

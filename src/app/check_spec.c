@@ -214,6 +214,11 @@ int check_input_text(const char *tmpl, const struct lab_args *a, char *out, size
         const char *end = strchr(s, '}');
         if (!end)
             return -1;
+        /* values are read back word by word (check_args_from_input): a field
+         * directly followed by more than white space could not be told from
+         * it ("{points}9" reads a last y of 8 as 89) */
+        if (end[1] && !isspace((unsigned char)end[1]))
+            return -1;
         char name[64];
         snprintf(name, sizeof name, "%.*s", (int)(end - s - 1), s + 1);
         int xy_only, i = template_param(a->module, name, &xy_only);

@@ -147,8 +147,14 @@ class X:
         self.keep = os.environ.get("TERMTEST_KEEP")  # a directory: screenshots are kept there
         self.procs = []
         r, w = os.pipe()
+        # -noreset: by default the server resets whenever its last client leaves, and a
+        # connection arriving during that reset is dropped ("Can't open display"). The
+        # xdotool polls connect and leave all the time, so under load a terminal started
+        # beside one failed now and then (7 of 200 xdpyinfo runs on a loaded 2-core
+        # machine; 0 of 200 with -noreset; a CI run's term-lab-xterm failed on it).
         xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", size + "x24",
-                                 "-nolisten", "tcp"], pass_fds=[w], stdout=subprocess.DEVNULL,
+                                 "-nolisten", "tcp", "-noreset"], pass_fds=[w],
+                                stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
         self.procs.append(xvfb)
         os.close(w)
@@ -205,13 +211,14 @@ class X:
                "PS1='$ ' exec sh" % (self.tmp, env, program, err, self.tmp, MODES_QUERY, modes))
         return cmd, err, modes
 
-    def start_window(self, argv, cls, tries=2, timeout=30):
+    def start_window(self, argv, cls, tries=3, timeout=30):
         """Starts a terminal and waits for its window: (Popen, window id).
         A terminal whose window never appears (seen once in CI, beside a
-        suite's compiles) is said with its stderr and started again."""
+        suite's compiles) is said with its stderr and started again; one
+        that exits first is not waited for."""
         for attempt in range(tries):
             p = self.start(argv)
-            win = self.window(cls, timeout)
+            win = self.window(cls, timeout, p)
             if win is not None:
                 return p, win
             err = read(os.path.join(self.tmp, "terminal.err"))
@@ -220,15 +227,15 @@ class X:
             self.stop(p)
         return p, None
 
-    def window(self, cls, timeout=30):
-        """The newest window of class cls."""
+    def window(self, cls, timeout=30, proc=None):
+        """The newest window of class cls (None once proc, its terminal, has exited)."""
         found = []
 
         def look():
             out = subprocess.run(["xdotool", "search", "--class", cls], env=self.env,
                                  capture_output=True, text=True).stdout.split()
             found[:] = out
-            return bool(out)
+            return bool(out) or (proc is not None and proc.poll() is not None)
         wait(look, timeout)
         return found[-1] if found else None
 

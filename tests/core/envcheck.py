@@ -115,12 +115,22 @@ os.rmdir(os.path.join(tmp, "dir.png"))
 os.unlink(os.path.join(tmp, "full.png"))
 
 # ---- signals on the memory backend: the snapshot is written and said ----
-def signalled(name, sig, mode, env, expect_err):
+# The library leaves alone a signal the program inherited as ignored (nohup's
+# SIGHUP), so the children get these three at their default whatever this
+# test inherited: a run under nohup hung in sighup-delay before.
+def defaults(ignored=()):
+    def set_up():
+        for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+            signal.signal(s, signal.SIG_IGN if s in ignored else signal.SIG_DFL)
+    return set_up
+
+
+def signalled(name, sig, mode, env, expect_err, ignored=(), then=None):
     path = os.path.join(tmp, name + ".png")
     e = {k: v for k, v in os.environ.items() if not k.startswith("BGI_")}
     e.update({"BGI_BACKEND": "memory", "BGI_SNAPSHOT": path}, **env)
     p = subprocess.Popen([*prog, mode], env=e, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE)
+                         stderr=subprocess.PIPE, preexec_fn=defaults(ignored))
     line = p.stdout.readline()  # "ran ..."
     if mode in ("wait", "spin"):
         line = p.stdout.readline()
@@ -129,6 +139,9 @@ def signalled(name, sig, mode, env, expect_err):
         p.kill()
         return
     p.send_signal(sig)
+    if then:  # the signal that should end it after one it ignores
+        sig = then
+        p.send_signal(sig)
     try:
         _, err = p.communicate(timeout=30)
     except subprocess.TimeoutExpired:
@@ -153,6 +166,9 @@ realtime = {"BGI_REALTIME": "1"}
 signalled("sigterm-delay", signal.SIGTERM, "wait", realtime, "SIGTERM: writing the snapshot")
 signalled("sigint-delay", signal.SIGINT, "wait", realtime, "SIGINT: writing the snapshot")
 signalled("sighup-delay", signal.SIGHUP, "wait", realtime, "SIGHUP: writing the snapshot")
+# under nohup SIGHUP stays the program's (ignored): it is SIGTERM that ends it
+signalled("sighup-nohup", signal.SIGHUP, "wait", realtime, "SIGTERM: writing the snapshot",
+          ignored=(signal.SIGHUP,), then=signal.SIGTERM)
 # waiting in getch on a pipe that stays open
 signalled("sigterm-getch", signal.SIGTERM, "1", {}, "SIGTERM: writing the snapshot")
 # no library call at all: the watchdog writes it

@@ -58,6 +58,11 @@ class Term:
         def ctty():
             os.setsid()
             fcntl.ioctl(slave, termios.TIOCSCTTY, 0)
+            # as a terminal's shell would start it, not with what this test
+            # inherited (under nohup SIGHUP arrives ignored, and the library
+            # rightly leaves an inherited SIG_IGN alone: "hangup" failed so)
+            for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT):
+                signal.signal(s, signal.SIG_DFL)
 
         self.err = open(self.errpath, "w")
         self.out = bytearray()  # grows by appends: MBs of kitty frames stay linear

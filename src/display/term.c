@@ -199,7 +199,10 @@ static int make_layout(term *t, bgi_display *d, int cols, int rows, int cw, int 
         t->sub = calloc((size_t)L->sub_w * (size_t)L->sub_h, 3);
         s = (bgi_surface){ t->frame, t->frame_pitch, t->lw, t->lh, BGI_PIX_BGR888 };
     } else {
-        t->frame_pitch = (size_t)L->nc * (size_t)L->cell_w * 3;
+        /* rows at a multiple of 4 bytes: libchafa 1.12 (smolscale) steps
+         * from row to row in 32-bit words, and an odd pitch (215 cells of 6
+         * pixels: 3,870 bytes) came out sheared, 2 bytes a row */
+        t->frame_pitch = ((size_t)L->nc * (size_t)L->cell_w * 3 + 3) & ~(size_t)3;
         /* + 6 rows: a sixel band is read up to the next multiple of 6 */
         t->frame = calloc((size_t)L->nr * (size_t)L->cell_h + 6, t->frame_pitch);
         s = (bgi_surface){ t->frame ? t->frame + (size_t)L->py * t->frame_pitch + (size_t)L->px * 3

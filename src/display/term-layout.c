@@ -107,6 +107,30 @@ int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w
     return rc;
 }
 
+void bgi_term_damage_cells(const bgi_term_layout *L, int x0, int y0, int x1, int y1, int *ca,
+                           int *cb, int *ra, int *rb)
+{
+    int s = L->scale;
+    *ca = (L->px + x0 * s) / L->cell_w;
+    *cb = (L->px + x1 * s + s - 1) / L->cell_w;
+    *ra = (L->py + y0 * s) / L->cell_h;
+    *rb = (L->py + y1 * s + s - 1) / L->cell_h;
+}
+
+void bgi_term_iterm_tiles(const bgi_term_layout *L, int *ca, int *cb, int *ra, int *rb)
+{
+    int tw = (L->nc + BGI_TERM_ITERM_GRID - 1) / BGI_TERM_ITERM_GRID;
+    int th = (L->nr + BGI_TERM_ITERM_GRID - 1) / BGI_TERM_ITERM_GRID;
+    *ca = *ca / tw * tw;
+    *ra = *ra / th * th;
+    *cb = (*cb / tw + 1) * tw - 1;
+    *rb = (*rb / th + 1) * th - 1;
+    if (*cb > L->nc - 1)
+        *cb = L->nc - 1;
+    if (*rb > L->nr - 1)
+        *rb = L->nr - 1;
+}
+
 static int clampi(int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; }
 
 bool bgi_term_to_logical(const bgi_term_layout *L, int lw, int lh, int x, int y, bool pixels,

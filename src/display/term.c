@@ -8,11 +8,12 @@
  * converter every backend shares), and chafa encodes what changed: in sixel
  * and symbols mode only the damaged cells (a sixel band is placed at its
  * cell), in kitty mode the damaged bands of a stack of images (each band
- * replaces the image it covers), in iTerm2 mode the whole picture (its
- * images pile up in the terminal's memory otherwise). At most one frame per refresh_ms: a
- * frame asked for sooner is held back (d->deferred) and sent by the next
- * present. The terminal's modes are undone on every way out through the
- * input room's restore path (restore.c).
+ * replaces the image it covers), in iTerm2 mode the damaged tiles of a
+ * fixed grid (an image placed at the cursor overwrites the cells under it;
+ * the grid bounds how many images the terminal keeps, term.h). At most one
+ * frame per refresh_ms: a frame asked for sooner is held back (d->deferred)
+ * and sent by the next present. The terminal's modes are undone on every
+ * way out through the input room's restore path (restore.c).
  */
 #include "display.h"
 
@@ -753,25 +754,22 @@ static int term_present(bgi_display *d, const bgi_canvas *page, const uint32_t *
     if (L->mode == BGI_TERM_SYMBOLS) {
         cell_span(r.x0, r.x1, L->nc, t->lw, &ca, &cb);
         cell_span(r.y0, r.y1, L->nr, t->lh, &ra, &rb);
-    } else if (L->mode == BGI_TERM_SIXEL) {
-        int s = L->scale;
-        ca = (L->px + r.x0 * s) / L->cell_w;
-        cb = (L->px + r.x1 * s + s - 1) / L->cell_w;
-        ra = (L->py + r.y0 * s) / L->cell_h;
-        rb = (L->py + r.y1 * s + s - 1) / L->cell_h;
-    } else if (L->mode == BGI_TERM_KITTY) {
-        /* a stack of images of KITTY_BAND cell rows: the damaged bands are
-         * replaced, the others stay (one image would be resent whole, 1.7 MB
-         * for a moving square; an image per row would put a small image on
-         * one thread each, see encode_cells) */
-        ca = 0;
-        cb = L->nc - 1;
-        ra = (L->py + r.y0 * L->scale) / L->cell_h / KITTY_BAND * KITTY_BAND;
-        rb = (L->py + r.y1 * L->scale + L->scale - 1) / L->cell_h;
     } else {
-        ca = ra = 0;
-        cb = L->nc - 1;
-        rb = L->nr - 1;
+        bgi_term_damage_cells(L, r.x0, r.y0, r.x1, r.y1, &ca, &cb, &ra, &rb);
+        if (L->mode == BGI_TERM_KITTY) {
+            /* a stack of images of KITTY_BAND cell rows: the damaged bands
+             * are replaced, the others stay (one image would be resent
+             * whole, 1.7 MB for a moving square; an image per row would put
+             * a small image on one thread each, see encode_cells) */
+            ca = 0;
+            cb = L->nc - 1;
+            ra = ra / KITTY_BAND * KITTY_BAND;
+        } else if (L->mode == BGI_TERM_ITERM) {
+            /* the damaged cells' tiles, one image at the cursor (term.h):
+             * it lies inside the box, whose last row is above the free
+             * bottom row, so placing it never scrolls the screen */
+            bgi_term_iterm_tiles(L, &ca, &cb, &ra, &rb);
+        }
     }
     GString *out = g_string_sized_new(4096);
     if (L->mode == BGI_TERM_KITTY) {

@@ -86,6 +86,21 @@ int bgi_term_fit(bgi_term_mode m, int lw, int lh, int cols, int rows, int cell_w
  * kiosk that fills the window). */
 void bgi_term_capacity(bgi_term_mode m, int cols, int rows, int cell_w, int cell_h, int *w, int *h);
 
+/* Pixel modes: the cells [*ca..*cb] x [*ra..*rb] of the picture's box that
+ * logical pixels [x0..x1] x [y0..y1] cover, at L's scale and offset inside
+ * the box (a cell the picture covers only partly counts). */
+void bgi_term_damage_cells(const bgi_term_layout *L, int x0, int y0, int x1, int y1, int *ca,
+                           int *cb, int *ra, int *rb);
+
+/* iTerm2 images have no id to replace: a new one overwrites the cells it
+ * covers, and the terminal keeps every older one that still shows in a cell
+ * (mlterm holds at most 512 and shows no more once they are all in use).
+ * So damaged cells are widened to the tiles of a fixed grid of at most
+ * BGI_TERM_ITERM_GRID x BGI_TERM_ITERM_GRID over the box: every image covers
+ * whole tiles, each tile shows one image, and at most GRID^2 are kept. */
+#define BGI_TERM_ITERM_GRID 16
+void bgi_term_iterm_tiles(const bgi_term_layout *L, int *ca, int *cb, int *ra, int *rb);
+
 /* The logical pixel under terminal position (x, y): 1-based cells, or
  * 1-based pixels of the text area when pixels is true (SGR 1016). False when outside the
  * picture (the position is then clamped to its edge). */

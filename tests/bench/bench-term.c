@@ -1,7 +1,7 @@
 /*
  * bench-term.c - the terminal backend's present, measured (never asserted):
- * a fixed 640x480 16-colour scene sent whole in sixel, kitty and symbols
- * mode (frames/s, CPU per frame also as a percentage of memcpy of the RGB
+ * a fixed 640x480 16-colour scene sent whole in sixel, kitty, iTerm2 and
+ * symbols mode (frames/s, CPU per frame also as a percentage of memcpy of the RGB
  * bytes it covers, bytes/frame), animation frames whose damage is one 32x32
  * square or a band of 32 rows, sixel on one chafa thread, the conversion
  * before chafa, and libchafa's own `chafa` command on the same frame. The
@@ -315,6 +315,7 @@ int main(int argc, char **argv)
     bench_mode("sixel", 120, 45, scale);
     chafa_set_n_threads(threads);
     bench_mode("kitty", 120, 45, scale);
+    bench_mode("iterm", 120, 45, scale);
     bench_mode("symbols", 160, 60, scale);
     chafa_set_n_threads(1);
     printf("(one chafa thread)\n");
@@ -323,6 +324,7 @@ int main(int argc, char **argv)
     bench_chafa("sixels", "108x37", png, scale);
     bench_chafa("sixels -c 240", "108x37", png, scale);
     bench_chafa("kitty", "108x37", png, scale);
+    bench_chafa("iterm", "108x37", png, scale);
     bench_chafa("symbols", "160x60", png, scale);
     unsetenv("BGI_SNAPSHOT");
     closegraph();

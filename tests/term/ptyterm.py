@@ -10,6 +10,7 @@ usage: ptyterm.py SCENE   (the term-scene program)
 Waits on the scene's log file and on output markers with generous timeouts;
 never on a fixed sleep for a result.
 """
+import base64
 import fcntl
 import os
 import re
@@ -356,6 +357,113 @@ check(len(first) == 10 and len(replaced) >= 2 and len(replaced) == len(imgs) - l
       (len(first), len(replaced), len(imgs)))
 check(len(every) == 2 and every[0] < imgs[0][0] and every[1] > imgs[-1][0] and t.out.endswith(LEAVE),
       "kitty anim: all images deleted before the first frame and at the end (%d)" % len(every))
+
+# 13. iTerm2 animation: the first frame is the whole box as one image; a frame
+# after it sends only the damaged cells, widened to the tiles of a grid of at
+# most 16x16 over the box (term.h, BGI_TERM_ITERM_GRID), as one image placed
+# at the cursor. The images pasted where they were placed, at the size they
+# were given in cells, must be the memory backend's picture exactly; at scale
+# 1 and 2, the picture starting inside a cell both ways (cells it covers partly).
+ITERM_IMG = re.compile(rb"\033\[(\d+);(\d+)H\033\]1337;File=inline=1;width=(\d+);height=(\d+);"
+                       rb"preserveAspectRatio=0:([A-Za-z0-9+/=]*)\a")
+
+
+def tiff_rgba(data):
+    """(w, h, RGBA bytes) of the uncompressed one-strip little-endian TIFF chafa writes."""
+    if data[:4] != b"II*\0":
+        return None
+    ifd = struct.unpack_from("<I", data, 4)[0]
+    tags = {}
+    for i in range(struct.unpack_from("<H", data, ifd)[0]):
+        tag, typ, _, val = struct.unpack_from("<HHII", data, ifd + 2 + 12 * i)
+        tags[tag] = val & 0xffff if typ == 3 else val
+    w, h, off = tags.get(256), tags.get(257), tags.get(273)
+    if tags.get(277) != 4 or tags.get(259, 1) != 1 or None in (w, h, off):
+        return None
+    return w, h, data[off:off + w * h * 4]
+
+
+snap = os.path.join(tempfile.mkdtemp(prefix="ptyterm"), "ref.ppm")
+e = dict(os.environ, BGI_BACKEND="memory", BGI_SNAPSHOT=snap, BGI_INPUT="q")
+e.pop("TERMTEST_LOG", None)
+subprocess.run([SCENE, "100"], env=e, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+               timeout=120)
+with open(snap, "rb") as f:
+    ref_px = f.read()[-640 * 480 * 3:]
+
+
+def iterm_anim(cols, rows, cw, ch):
+    tag = "iterm anim %dx%d" % (cols, rows)
+    # the layout rule (term-layout.c): integer scale, centred above the free
+    # bottom row and the 5 pixels kept for sixel
+    ww, wh = cols * cw, (rows - 1) * ch - 5
+    s = min(ww // 640, wh // 480)
+    x, y = (ww - 640 * s) // 2, (wh - 480 * s) // 2
+    c0, px, r0, py = x // cw, x % cw, y // ch, y % ch
+    nc, nr = -(-(px + 640 * s) // cw), -(-(py + 480 * s) // ch)
+    tw, th = -(-nc // 16), -(-nr // 16)
+    t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "iterm"}, args=["100"],
+             size=(rows, cols, cols * cw, rows * ch))
+    check(t.wait_log("ready", 120), "%s: the animation plays" % tag)
+    t.type(b"q")
+    t.finish(60)
+    check("scale %d" % s in t.stderr and px and py, "%s: scale %d, the picture %d,%d into its first "
+          "cell: %r" % (tag, s, px, py, t.stderr))
+    imgs = [(int(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4)), m.group(5))
+            for m in ITERM_IMG.finditer(t.out)]
+    check(len(imgs) >= 3 and imgs[0][:4] == (r0 + 1, c0 + 1, nc, nr),
+          "%s: the first image is the whole box at its cell (%d images; %s)" %
+          (tag, len(imgs), [i[:4] for i in imgs[:3]]))
+    sizes = [len(i[4]) for i in imgs]
+    check(len(sizes) >= 3 and max(sizes[1:]) * 20 < sizes[0],
+          "%s: a frame after the first is far smaller than the whole picture (%s of %d bytes)"
+          % (tag, sizes[1:4], sizes[0] if sizes else 0))
+    W, H = cols * cw, rows * ch
+    screen = bytearray(W * H * 3)
+    exact = True
+    for row, col, w, h, b64 in imgs:
+        img = tiff_rgba(base64.b64decode(b64))
+        if not img or img[:2] != (w * cw, h * ch) or row + h - 1 > rows - 1 or col + w - 1 > cols:
+            exact = False  # stretched by the terminal, or off the screen (or onto its last row)
+            print("%s: image at %d,%d of %dx%d cells is %s" % (tag, row, col, w, h, img and img[:2]))
+            continue
+        br, bc = row - 1 - r0, col - 1 - c0
+        if br % th or bc % tw or ((br + h) % th and br + h != nr) or ((bc + w) % tw and bc + w != nc):
+            exact = False  # not on the tile grid
+            print("%s: image at %d,%d of %dx%d cells is off the grid" % (tag, row, col, w, h))
+        iw, ih, rgba = img
+        for yy in range(ih):
+            at = (((row - 1) * ch + yy) * W + (col - 1) * cw) * 3
+            src = rgba[yy * iw * 4:(yy + 1) * iw * 4]
+            line = bytearray(iw * 3)
+            line[0::3], line[1::3], line[2::3] = src[0::4], src[1::4], src[2::4]
+            screen[at:at + iw * 3] = line
+    check(exact, "%s: every image is given in cells at exactly its pixel size, on the grid of %dx%d"
+          "-cell tiles, above the bottom row" % (tag, tw, th))
+    ox, oy, bad = c0 * cw + px, r0 * ch + py, 0
+    for yy in range(480 * s):
+        want = ref_px[(yy // s) * 640 * 3:(yy // s + 1) * 640 * 3]
+        if s > 1:
+            want = b"".join(want[i:i + 3] * s for i in range(0, len(want), 3))
+        at = ((oy + yy) * W + ox) * 3
+        bad += screen[at:at + 640 * s * 3] != want
+    check(bad == 0, "%s: the images composed where they were placed are the memory picture at "
+          "scale %d (%d of %d rows differ)" % (tag, s, bad, 480 * s))
+    edge = [screen[((r0 * ch + yy) * W + c0 * cw) * 3:((r0 * ch + yy) * W + ox) * 3]
+            for yy in range(nr * ch)]
+    check(all(not any(e) for e in edge), "%s: black in the box's cells left of the picture" % tag)
+    later = [(r - 1, c - 1, r - 1 + h, c - 1 + w) for r, c, w, h, _ in imgs[1:]]
+    # the square (40..71, 400..431): the screen's cells it touches (0-based, last one included)
+    sq = (r0 + (py + 400 * s) // ch, c0 + (px + 40 * s) // cw, r0 + (py + 432 * s - 1) // ch,
+          c0 + (px + 72 * s - 1) // cw)
+    check(later and all(a <= sq[0] and c > sq[2] and b <= sq[1] and d > sq[3]
+                        for a, b, c, d in later),
+          "%s: each later image covers the square's cells %s: %s" % (tag, sq, later[:3]))
+    check(t.out.endswith(LEAVE), "%s: restored" % tag)
+
+
+iterm_anim(120, 45, 6, 13)  # scale 1: the picture at pixel 40,43, 4 pixels into its cells
+iterm_anim(243, 92, 6, 13)  # scale 2: at 89,109, 5 pixels into its cells each way
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

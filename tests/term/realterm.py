@@ -8,7 +8,8 @@ The fixed scene's screenshot against the memory backend's snapshot of the
 same scene, placed where the layout rule puts it (centred in the text area
 above the free bottom row, integer-scaled), within the protocol's colour
 tolerance; black around it; keys typed with xdotool reach getch with
-Borland's codes; after 'q' and after SIGTERM the terminal's modes are asked
+Borland's codes; after a small change ('m': only its damaged cells are sent)
+the screenshot is the memory snapshot again; after 'q' and after SIGTERM the terminal's modes are asked
 (DECRQM: cursor visible, no mouse reporting, normal screen) and a command
 typed afterwards runs.
 
@@ -37,8 +38,10 @@ def kitty_argv(cmd):
             "-o", "window_padding_width=0", "sh", "-c", cmd]
 
 
+# 119 columns of 8 pixels: the picture starts 4 pixels into a cell (xterm's 120 of 6 too),
+# so the cells at its left and right edges are covered only partly
 def mlterm_argv(cmd):
-    return ["mlterm", "--geometry=120x40+0+0", "--sbmod=none", "--border=0", "--bg=black",
+    return ["mlterm", "--geometry=119x40+0+0", "--sbmod=none", "--border=0", "--bg=black",
             "--fg=white", "--fontsize=14", "-e", "sh", "-c", cmd]
 
 
@@ -64,6 +67,10 @@ TENV = dict(TENV, XDG_CACHE_HOME=os.path.join(x.tmp, "cache"),
 # 41 animation frames first: the last ones arrive as damaged bands, which must land in place
 ref = xt.memory_snapshot(SCENE, ["41"], os.path.join(x.tmp, "ref.ppm"))
 check(ref[:2] == (640, 480), "reference snapshot 640x480")
+# then 'm': a small change on the picture already shown, in its bottom right corner (the
+# box's last cells, which the picture covers only partly, on the row above the free one)
+ref_m = xt.memory_snapshot(SCENE, ["41"], os.path.join(x.tmp, "ref-m.ppm"), keys="mq")
+check(ref_m[:2] == (640, 480) and ref_m != ref, "reference snapshot after 'm' differs")
 
 
 def start(tag, args=""):
@@ -106,6 +113,15 @@ try:
     keys = [l for l in xt.lines(log) if l.startswith("key")]
     check(keys == ["key 0 0", "key 72 0", "key 0 0", "key 59 0", "key 0 0", "key 71 0", "key 120 0",
                    "key 27 0"], "%s: Borland codes for Up, F1, Home, x, a lone Esc: %s" % (NAME, keys))
+    x.keys(win, "m")
+    check(xt.wait(lambda: "key 109 0" in xt.lines(log), 30), "%s: m arrives" % NAME)
+    if at and win:
+        bad, off, img = x.match(win, NAME + "-" + MODE + "-m", xt.scaled(ref_m, s), ox, oy, TOL)
+        check(bad == 0, "%s: after a small change in the corner the screenshot is again the "
+              "memory snapshot (%s pixels differ at offset %s)" % (NAME, bad, off))
+        if img:
+            n = xt.black_outside(img, (ox - 1, oy - 1, want[0] + 2, want[1] + 2))
+            check(n == 0, "%s: still black around the picture (%d pixels not)" % (NAME, n))
     x.keys(win, "q")
     check(xt.wait(lambda: "closed 0 0" in xt.lines(log), 30), "%s: q ends the program" % NAME)
     x.usable(NAME + " after q", modes, win)

@@ -3,7 +3,8 @@
  * mouse clicks (getmouseclick, then mousex/mousey) reported to the file named by TERMTEST_LOG (one per line),
  * until 'q' ('p' prints on the graphics screen, 'r' restorecrtmode and
  * prints, 'g' back to graphics, 'c' crashes, 'n' logs a notice: readimagefile of a
- * file that is not there, 's' scanf of a number on the graphics screen). "scene N" plays N animation frames
+ * file that is not there, 's' scanf of a number on the graphics screen, 'm' a
+ * small change: a cyan 32x32 square in the picture's bottom right corner). "scene N" plays N animation frames
  * (delay(1) each) first. On the 640x480 VGAHI canvas: 16 colour bars
  * across the top (40 x 120 each), a white frame, a filled red circle, a
  * yellow diagonal, and a green bar whose top edge is in the middle of a
@@ -90,6 +91,9 @@ int main(int argc, char **argv)
             note("scanf", v, 0);
         } else if (c == 'n') { /* a library notice while the picture is shown */
             readimagefile("no-such-image.png", 0, 0, 10, 10);
+        } else if (c == 'm') { /* a small damaged area in the last cells of the picture */
+            setfillstyle(SOLID_FILL, CYAN);
+            bar(608, 448, 639, 479);
         } else if (c == 'c') { /* a crash */
             raise(SIGSEGV);
         } else if (c == 'g') {

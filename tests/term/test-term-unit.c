@@ -3,7 +3,8 @@
  * (whole, split byte by byte, mixed with keys, hostile), BGI_TERM_MODE's
  * values, the layout (integer scale, centring, the free bottom row, the
  * symbols fallback, the too-small limit and the size it asks for), mouse
- * positions to canvas pixels, and SGR mouse reports in the key parser.
+ * positions to canvas pixels, damaged pixels to cells and iTerm2's tiles,
+ * and SGR mouse reports in the key parser.
  */
 #include <errno.h>
 #include <string.h>
@@ -182,6 +183,68 @@ static void test_capacity(void)
     CHECK(w == 1280 && h == 960, "160x60 of 1:2 cells: %dx%d", w, h);
 }
 
+/* Damaged pixels to cells (pixel modes), and iTerm2's tiles: every device
+ * pixel of the damage inside the cells, no cell more; the tiles on their
+ * grid, inside the box, at most GRID^2 of them, above the free bottom row. */
+static void test_damage_cells(void)
+{
+    static const int win[][4] = { { 120, 45, 6, 13 }, { 240, 90, 6, 13 }, { 213, 80, 9, 18 },
+                                  { 300, 100, 7, 15 }, { 97, 60, 7, 9 } };
+    static const int pic[][2] = { { 640, 480 }, { 320, 200 }, { 64, 48 } };
+    unsigned seed = 7;
+    for (unsigned wi = 0; wi < sizeof win / sizeof win[0]; wi++) {
+        for (unsigned pi = 0; pi < sizeof pic / sizeof pic[0]; pi++) {
+            bgi_term_layout L;
+            bool fell;
+            int nc, nr, lw = pic[pi][0], lh = pic[pi][1];
+            if (bgi_term_fit(BGI_TERM_ITERM, lw, lh, win[wi][0], win[wi][1], win[wi][2],
+                             win[wi][3], &L, &fell, &nc, &nr) != 0 || fell)
+                continue;
+            int s = L.scale, cw = L.cell_w, ch = L.cell_h;
+            int tw = (L.nc + BGI_TERM_ITERM_GRID - 1) / BGI_TERM_ITERM_GRID;
+            int th = (L.nr + BGI_TERM_ITERM_GRID - 1) / BGI_TERM_ITERM_GRID;
+            CHECK(((L.nc + tw - 1) / tw) * ((L.nr + th - 1) / th) <=
+                      BGI_TERM_ITERM_GRID * BGI_TERM_ITERM_GRID,
+                  "%dx%d in %dx%d: %dx%d tiles", lw, lh, win[wi][0], win[wi][1],
+                  (L.nc + tw - 1) / tw, (L.nr + th - 1) / th);
+            CHECK(L.r0 + L.nr <= L.rows - 1, "the box leaves the bottom row free");
+            int ca, cb, ra, rb;
+            bgi_term_damage_cells(&L, 0, 0, lw - 1, lh - 1, &ca, &cb, &ra, &rb);
+            bgi_term_iterm_tiles(&L, &ca, &cb, &ra, &rb);
+            CHECK(ca == 0 && ra == 0 && cb == L.nc - 1 && rb == L.nr - 1,
+                  "the whole picture is the whole box: %d..%d x %d..%d", ca, cb, ra, rb);
+            for (int k = 0; k < 300; k++) {
+                seed = seed * 1103515245u + 12345u;
+                int x0 = (int)(seed >> 8) % lw;
+                seed = seed * 1103515245u + 12345u;
+                int y0 = (int)(seed >> 8) % lh;
+                seed = seed * 1103515245u + 12345u;
+                int x1 = x0 + (int)(seed >> 8) % (k < 200 ? 40 : lw);
+                seed = seed * 1103515245u + 12345u;
+                int y1 = y0 + (int)(seed >> 8) % (k < 200 ? 40 : lh);
+                x1 = x1 < lw ? x1 : lw - 1;
+                y1 = y1 < lh ? y1 : lh - 1;
+                bgi_term_damage_cells(&L, x0, y0, x1, y1, &ca, &cb, &ra, &rb);
+                int dx0 = L.px + x0 * s, dx1 = L.px + (x1 + 1) * s; /* device [dx0, dx1) */
+                int dy0 = L.py + y0 * s, dy1 = L.py + (y1 + 1) * s;
+                bool ok = ca * cw <= dx0 && (ca + 1) * cw > dx0 && (cb + 1) * cw >= dx1 &&
+                          cb * cw < dx1 && ra * ch <= dy0 && (ra + 1) * ch > dy0 &&
+                          (rb + 1) * ch >= dy1 && rb * ch < dy1 && cb < L.nc && rb < L.nr;
+                CHECK(ok, "%dx%d s%d: pixels %d..%d x %d..%d in cells %d..%d x %d..%d", lw, lh, s,
+                      x0, x1, y0, y1, ca, cb, ra, rb);
+                int ta = ca, tb = cb, tra = ra, trb = rb;
+                bgi_term_iterm_tiles(&L, &ta, &tb, &tra, &trb);
+                ok = ta <= ca && tb >= cb && tra <= ra && trb >= rb && ta % tw == 0 &&
+                     tra % th == 0 && (tb == L.nc - 1 || (tb + 1) % tw == 0) &&
+                     (trb == L.nr - 1 || (trb + 1) % th == 0) && tb < L.nc && trb < L.nr &&
+                     ta > ca - tw && tra > ra - th && tb < cb + tw && trb < rb + th;
+                CHECK(ok, "tiles %d..%d x %d..%d of cells %d..%d x %d..%d (tile %dx%d, box %dx%d)",
+                      ta, tb, tra, trb, ca, cb, ra, rb, tw, th, L.nc, L.nr);
+            }
+        }
+    }
+}
+
 static int got_b, got_x, got_y, got_press, got_n;
 static void on_mouse(void *ctx, int b, int x, int y, bool press)
 {
@@ -229,6 +292,7 @@ int main(void)
     test_layout();
     test_pointer();
     test_capacity();
+    test_damage_cells();
     test_sgr_mouse();
     return check_result("test-term-unit");
 }

@@ -178,13 +178,16 @@ check(rc == -signal.SIGTERM, "sigterm: ended by the signal (%s)" % rc)
 check(t.out.endswith(LEAVE) and b"\033[?1006l" in t.out, "sigterm: modes undone: %r" % t.out[-60:])
 check(t.restored(), "sigterm: line editing and echo back")
 
-# a crash (SIGSEGV) and SIGHUP (the SSH connection dropped): restored too
-for how, sig in (("crash", signal.SIGSEGV), ("hangup", signal.SIGHUP)):
+# a crash (SIGSEGV), SIGHUP (the SSH connection dropped) and Ctrl+C typed (the
+# terminal keeps ISIG: SIGINT): restored too
+for how, sig in (("crash", signal.SIGSEGV), ("hangup", signal.SIGHUP), ("interrupt", signal.SIGINT)):
     t = Term({"BGI_BACKEND": "term"})
     check(t.wait_log("ready"), "%s: the scene starts" % how)
     t.wait(lambda: b"\033\\" in t.out, 5)
     if sig == signal.SIGSEGV:
         t.type(b"c")
+    elif sig == signal.SIGINT:
+        t.type(b"\x03")
     else:
         t.p.send_signal(sig)
     rc = t.finish()

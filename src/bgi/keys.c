@@ -16,7 +16,7 @@
 
 #include "internal.h"
 #include "present.h"
-#include "../input/restore.h"
+#include "../console/restore.h"
 #include "../input/termesc.h"
 
 /*

@@ -24,7 +24,7 @@
 #include <unistd.h>
 
 #include "../base/log.h"
-#include "../input/input.h"
+#include "restore.h"
 
 #define SIG_RELEASE SIGUSR1
 #define SIG_ACQUIRE SIGUSR2
@@ -38,7 +38,6 @@ static struct {
     volatile sig_atomic_t active; /* graphics owned; the restore path runs once */
     int fd;                       /* our VT */
     int vtnum;
-    bgi_display *display;
     bgi_console_hooks hooks;
     int kdmode_restore;       /* what the VT goes back to: as found, unless a dead program's */
     int kbmode_restore;       /* what the keyboard goes back to */
@@ -88,10 +87,10 @@ static int signal_index(const int *list, size_t n, int sig)
  * there before us (the default action, usually). */
 static void on_deadly_signal(int sig)
 {
-    /* The input room's terminal mode and evdev grabs first (its own handler
+    /* The terminal mode and evdev grabs first (restore.c's own handler
      * chains to ours only when it was installed after us, and is gone after
      * restorecrtmode/setgraphmode reinstalled ours); idempotent. Then the VT. */
-    bgi_input_emergency_restore();
+    bgi_restore_emergency();
     restore_all();
     int i = signal_index(exit_signals, NEXIT, sig);
     if (i >= 0) {
@@ -113,8 +112,8 @@ static void on_release(int sig)
     (void)sig;
     int saved_errno = errno;
     if (con.active) {
-        if (con.display)
-            con.display->suspended = true;
+        if (con.hooks.suspended)
+            *con.hooks.suspended = true;
         if (con.hooks.release)
             con.hooks.release(con.hooks.ctx);
         ioctl(con.fd, VT_RELDISP, 1);
@@ -130,10 +129,10 @@ static void on_acquire(int sig)
         ioctl(con.fd, VT_RELDISP, VT_ACKACQ);
         if (con.hooks.acquire)
             con.hooks.acquire(con.hooks.ctx);
-        if (con.display) {
-            con.display->redraw = true;
-            con.display->suspended = false;
-        }
+        if (con.hooks.redraw)
+            *con.hooks.redraw = true;
+        if (con.hooks.suspended)
+            *con.hooks.suspended = false;
     }
     errno = saved_errno;
 }
@@ -295,7 +294,7 @@ static void uninstall_signals(void)
     sigaction(SIG_ACQUIRE, &con.old_acq, NULL);
 }
 
-int bgi_console_open(bgi_display *d, const bgi_console_hooks *hooks, char *why, size_t whylen)
+int bgi_console_open(const bgi_console_hooks *hooks, char *why, size_t whylen)
 {
     if (con.active) {
         snprintf(why, whylen, "the console is already in graphics mode");
@@ -340,7 +339,6 @@ int bgi_console_open(bgi_display *d, const bgi_console_hooks *hooks, char *why, 
 
     con.fd = fd;
     con.vtnum = vtnum;
-    con.display = d;
     con.hooks = *hooks;
     /* KD_GRAPHICS found with the lock free: a program that died in graphics. */
     con.kdmode_restore = kdmode == KD_GRAPHICS && locked ? KD_TEXT : kdmode;
@@ -382,7 +380,6 @@ void bgi_console_close(void)
     uninstall_signals();
     close(con.fd);
     con.fd = -1;
-    con.display = NULL;
     memset(&con.hooks, 0, sizeof con.hooks);
     bgi_console_unlock();
 }

@@ -24,8 +24,6 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "../display/display.h"
-
 /* The backend's part. All three run in signal handlers: async-signal-safe
  * calls only (ioctl, write; no malloc, no stdio, no locks). */
 typedef struct bgi_console_hooks {
@@ -33,6 +31,11 @@ typedef struct bgi_console_hooks {
     void (*acquire)(void *ctx); /* VT back: take the device, set our mode again */
     void (*restore)(void *ctx); /* put the saved video mode back (exit, crash) */
     void *ctx;
+    /* The display's flags (bgi_display's suspended, redraw; NULL: none):
+     * set while the VT is away / when it came back and the whole page must
+     * be sent again. Flags, not the display itself: the console sits below
+     * the display room and knows none of its types. */
+    volatile bool *suspended, *redraw;
 } bgi_console_hooks;
 
 /*
@@ -43,7 +46,7 @@ typedef struct bgi_console_hooks {
  * (a lock on the VT device taken here and freed when its holder ends,
  * however it ends); nothing is touched and nothing else may draw there.
  */
-int bgi_console_open(bgi_display *d, const bgi_console_hooks *hooks, char *why, size_t whylen);
+int bgi_console_open(const bgi_console_hooks *hooks, char *why, size_t whylen);
 /* The VT the program was started on (fd 0, 1 or 2 is it), else 0. */
 int bgi_console_own_vt(void);
 /* Restores everything and lets the VT go; safe when not open. */

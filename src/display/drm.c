@@ -206,9 +206,9 @@ static int drm_open(bgi_display *d, int w, int h, char *why, size_t whylen)
     }
     o->saved = drmModeGetCrtc(o->fd, o->crtc_id);
 
-    bgi_console_hooks hooks = { drm_release, drm_acquire, drm_restore, o };
+    bgi_console_hooks hooks = { drm_release, drm_acquire, drm_restore, o, &d->suspended, &d->redraw };
     char cwhy[200] = "";
-    rc = bgi_console_open(d, &hooks, cwhy, sizeof cwhy);
+    rc = bgi_console_open(&hooks, cwhy, sizeof cwhy);
     if (rc == 0) {
         o->console = true;
     } else if (rc == -EBUSY) { /* a live program on this console: never draw over it */
@@ -373,8 +373,8 @@ static int drm_resume(bgi_display *d)
 {
     drm_out *o = d->priv;
     char why[200] = "";
-    bgi_console_hooks hooks = { drm_release, drm_acquire, drm_restore, o };
-    if (bgi_console_open(d, &hooks, why, sizeof why) == 0)
+    bgi_console_hooks hooks = { drm_release, drm_acquire, drm_restore, o, &d->suspended, &d->redraw };
+    if (bgi_console_open(&hooks, why, sizeof why) == 0)
         o->console = true;
     if (!drmIsMaster(o->fd))
         drmSetMaster(o->fd);

@@ -150,9 +150,9 @@ static int fbdev_open(bgi_display *d, int w, int h, char *why, size_t whylen)
         return -e;
     }
 
-    bgi_console_hooks hooks = { fb_release, fb_acquire, fb_restore, f };
+    bgi_console_hooks hooks = { fb_release, fb_acquire, fb_restore, f, &d->suspended, &d->redraw };
     char cwhy[200] = "";
-    int crc = bgi_console_open(d, &hooks, cwhy, sizeof cwhy);
+    int crc = bgi_console_open(&hooks, cwhy, sizeof cwhy);
     if (crc == 0) {
         f->console = true;
     } else if (crc == -EBUSY) { /* a live program on this console: never draw over it */
@@ -279,8 +279,8 @@ static int fbdev_resume(bgi_display *d)
 {
     fbdev *f = d->priv;
     char why[200] = "";
-    bgi_console_hooks hooks = { fb_release, fb_acquire, fb_restore, f };
-    if (bgi_console_open(d, &hooks, why, sizeof why) == 0)
+    bgi_console_hooks hooks = { fb_release, fb_acquire, fb_restore, f, &d->suspended, &d->redraw };
+    if (bgi_console_open(&hooks, why, sizeof why) == 0)
         f->console = true;
     fb_acquire(f);
     if (f->nbuf == 2)

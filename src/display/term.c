@@ -35,7 +35,7 @@
 #include "convert.h"
 #include "term.h"
 #include "../base/log.h"
-#include "../input/restore.h"
+#include "../console/restore.h"
 
 extern char **environ;
 

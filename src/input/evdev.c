@@ -50,7 +50,7 @@
 #include "evdev.h"
 #include "input_int.h"
 #include "kbd.h"
-#include "restore.h"
+#include "../console/restore.h"
 
 #define MAX_DEVS 32
 

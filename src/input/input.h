@@ -121,9 +121,6 @@ void bgi_input_set_terminal(bgi_input *in, bgi_pointer_map map, void *ctx);
  * console's handler restores the VT), then bgi_console_close and _exit 2 s
  * later if the process still lives. */
 void bgi_input_set_quit_hook(void (*hook)(void));
-/* Restores the terminal mode and releases grabbed devices now.
- * Async-signal-safe: call it from the console's crash/signal handler. */
-void bgi_input_emergency_restore(void);
 
 /* The mouse cursor for the present path: true when it is to be drawn, with
  * its hot spot in logical coordinates. *serial changes whenever it moves or

@@ -8,7 +8,6 @@ lib_sources += files(
   'keymap.c',
   'keymap_vt.c',
   'termesc.c',
-  'restore.c',
   'tty_src.c',
   'quit.c',
   'kbd.c',

@@ -11,7 +11,7 @@
 #include "../base/log.h"
 #include "../console/console.h"
 #include "input_int.h"
-#include "restore.h"
+#include "../console/restore.h"
 
 static void (*quit_hook)(void);
 
@@ -20,7 +20,7 @@ void bgi_input_set_quit_hook(void (*hook)(void)) { quit_hook = hook; }
 void bgi_input_quit_now(const char *chord)
 {
     bgi_log_info("input: quit chord (%s): ending the program", chord);
-    bgi_input_emergency_restore();
+    bgi_restore_emergency();
     if (quit_hook) {
         quit_hook(); /* the display room restores the VT and ends the process */
         return;

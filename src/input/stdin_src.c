@@ -19,7 +19,7 @@
 #include <unistd.h>
 
 #include "input_int.h"
-#include "../textlayer/textlayer.h"
+#include "../base/realstdin.h"
 
 /* Bytes stdio has read from fd 0 and not yet handed out. glibc exposes the
  * read pointers in FILE; elsewhere only poll(2) is consulted, which can miss
@@ -36,7 +36,7 @@ static bool stdio_buffered(FILE *f)
 
 bool bgi_stdin_ready(void)
 {
-    if (stdio_buffered(bgi_textlayer_real_stdin()))
+    if (stdio_buffered(bgi_real_stdin()))
         return true;
     struct pollfd p = {.fd = 0, .events = POLLIN};
     int r;
@@ -69,7 +69,7 @@ static int stdin_read(bgi_input_source *s, bgi_keyq *q)
 {
     if (!bgi_keyq_empty(q) || !bgi_stdin_ready())
         return 0;
-    FILE *in = bgi_textlayer_real_stdin(); /* the pipe, even when stdin is the text layer */
+    FILE *in = bgi_real_stdin(); /* the pipe, even when stdin is the text layer */
     int c = fgetc(in);
     if (c == EOF) {
         if (feof(in))

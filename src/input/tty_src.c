@@ -32,7 +32,7 @@
 #include "../console/console.h"
 #include "input_int.h"
 #include "kbd.h"
-#include "restore.h"
+#include "../console/restore.h"
 #include "termesc.h"
 
 #define TTY_QUIT_BYTE 0x1c /* Ctrl+\ */

@@ -4,6 +4,7 @@
 #include <string.h>
 #include <sys/types.h>
 
+#include "../base/realstdin.h"
 #include "../text/font8x8.h"
 #include "textlayer.h"
 
@@ -341,14 +342,6 @@ static ssize_t cookie_read(void *cookie, char *buf, size_t n)
     return (ssize_t)k;
 }
 
-/* The stdin the program had before a layer took it over (NULL: none did). */
-static FILE *real_stdin;
-
-FILE *bgi_textlayer_real_stdin(void)
-{
-    return real_stdin ? real_stdin : stdin;
-}
-
 int bgi_textlayer_attach_stdio(bgi_textlayer *t)
 {
     if (t->in)
@@ -368,7 +361,7 @@ int bgi_textlayer_attach_stdio(bgi_textlayer *t)
     setvbuf(out, NULL, _IONBF, 0); /* as on DOS, printf shows at once */
     t->saved_in = stdin;
     t->saved_out = stdout;
-    real_stdin = stdin;
+    bgi_real_stdin_set(stdin);
     t->in = in;
     t->out = out;
     stdin = in;
@@ -384,7 +377,7 @@ void bgi_textlayer_detach_stdio(bgi_textlayer *t)
         stdout = t->saved_out;
     if (stdin == t->in)
         stdin = t->saved_in;
-    real_stdin = NULL;
+    bgi_real_stdin_set(NULL);
     fclose(t->out);
     fclose(t->in);
     t->in = t->out = NULL;

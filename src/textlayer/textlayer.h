@@ -97,11 +97,10 @@ int bgi_textlayer_cputs(bgi_textlayer *t, const char *s);
  * extended keys are ignored. Returns its length, 0 at end of input. */
 int bgi_textlayer_readline(bgi_textlayer *t);
 
-/* Replaces stdin and stdout (see above). Returns 0 or a negative errno. */
-/* bgi_textlayer_real_stdin - the program's own stdin while a layer has
- * replaced it (the piped stdin key source reads keys from it, not from the
- * layer, which reads its lines from those keys), else stdin. */
-FILE *bgi_textlayer_real_stdin(void);
+/* Replaces stdin and stdout (see above); the program's own stdin stays
+ * known as bgi_real_stdin() (src/base/realstdin.h: the piped stdin key
+ * source reads keys from it, not from the layer, which reads its lines
+ * from those keys). Returns 0 or a negative errno. */
 int bgi_textlayer_attach_stdio(bgi_textlayer *t);
 void bgi_textlayer_detach_stdio(bgi_textlayer *t);
 

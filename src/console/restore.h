@@ -1,16 +1,18 @@
 /*
- * restore.h - undoing what the input room changed outside the process
- * (the terminal's mode, grabbed keyboards), on every way out: close,
- * exit(), terminating and crashing signals.
+ * restore.h - the console room's restore path for what others changed
+ * outside the process (the input room's terminal mode and grabbed
+ * keyboards, the terminal backend's output modes), on every way out:
+ * close, exit(), terminating and crashing signals. It sits below the rooms
+ * that register here (input, display, bgi) and uses none of them.
  *
  * Signal handlers are installed once, the first time a terminal is put in
- * raw mode, and chain to whatever handler was there before (the console
- * room's restore, the program's own), then the default action. Grabs need
+ * raw mode, and chain to whatever handler was there before (the VT's
+ * restore in console.c, the program's own), then the default action. Grabs need
  * none (the kernel ends them with the process); they are listed for the
  * quit chord, which releases them while the process still runs.
  */
-#ifndef BAREBGI_INPUT_RESTORE_H
-#define BAREBGI_INPUT_RESTORE_H
+#ifndef BAREBGI_CONSOLE_RESTORE_H
+#define BAREBGI_CONSOLE_RESTORE_H
 
 #include <stdbool.h>
 #include <termios.h>
@@ -29,7 +31,7 @@ void bgi_restore_grab_done(int fd);
 
 /* Restores everything registered now. Async-signal-safe (tcsetattr and
  * ioctl only), callable from any thread and from a signal handler. */
-void bgi_input_emergency_restore(void);
+void bgi_restore_emergency(void);
 /* Re-applies raw mode and grabs (a chained handler returned: we go on). */
 void bgi_restore_reapply(void);
 

@@ -26,7 +26,7 @@ static struct {
 static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 static struct sigaction old_act[sizeof sigs / sizeof sigs[0]];
 
-void bgi_input_emergency_restore(void)
+void bgi_restore_emergency(void)
 {
     int save = errno;
     int fd = atomic_load(&R.tty_fd);
@@ -65,7 +65,7 @@ void bgi_restore_reapply(void)
 
 static void on_signal(int sig, siginfo_t *si, void *uc)
 {
-    bgi_input_emergency_restore();
+    bgi_restore_emergency();
     size_t i = 0;
     while (i < sizeof sigs / sizeof sigs[0] && sigs[i] != sig)
         i++;
@@ -88,7 +88,7 @@ static void on_signal(int sig, siginfo_t *si, void *uc)
     bgi_restore_reapply();
 }
 
-static void at_exit(void) { bgi_input_emergency_restore(); }
+static void at_exit(void) { bgi_restore_emergency(); }
 
 static void install(void)
 {

@@ -540,7 +540,18 @@ for t in $TESTS; do
         which_test unreadable memory "drm: /dev/dri/card0: Permission denied (add the user to the video group)" \
             bgiprobe --uid 1000 --gid 1000 which
         which_test unreadable-fb memory "fbdev: /dev/fb0: Permission denied (add the user to the video group)" \
-            bgiprobe --uid 1000 --gid 1000 which ;;
+            bgiprobe --uid 1000 --gid 1000 which
+        # standard output a Linux console that neither drm nor fbdev may open:
+        # the terminal backend leaves it to them (saying so), memory takes over;
+        # the @@BACKEND line is then on tty1's screen (/dev/vcs1)
+        printf '\033[2J\033[H' >/dev/tty1
+        err=$(bgiprobe --uid 1000 --gid 1000 which 2>&1 >/dev/tty1)
+        echo "$err" | sed 's/^/  | /'
+        echo "$err" | grep -qF "term: standard output is a Linux console, left to drm and fbdev" &&
+            pass unreadable-vt-reason || fail unreadable-vt-reason "no term reason"
+        grep -qF "@@BACKEND memory" /dev/vcs1 && pass unreadable-vt-backend ||
+            fail unreadable-vt-backend "$(tr -s ' ' </dev/vcs1 | head -c 300)"
+        printf '\033[2J\033[H' >/dev/tty1 ;;
     fallback-novt)
         # a user in the video group but not on a console: auto refuses to draw
         chgrp 44 /dev/dri/card0 /dev/fb0

@@ -4,7 +4,9 @@ the backend's queries like xterm with sixel, like a plain VT220, or not at all,
 types keys and mouse reports, resizes the window, and reads every byte the
 program writes. Covers what a real terminal cannot be made to do on demand:
 no answer, TERM=dumb, a pipe, a window too small, SIGTERM, SIGWINCH, the
-frame rate.
+frame rate; and what each protocol sends for an animation (the damaged
+bands or cells only), the iTerm2 images decoded and composed where they were
+placed, pixel for pixel against the memory backend, at scale 1 and 2.
 
 usage: ptyterm.py SCENE   (the term-scene program)
 Waits on the scene's log file and on output markers with generous timeouts;
@@ -395,32 +397,29 @@ with open(snap, "rb") as f:
     ref_px = f.read()[-640 * 480 * 3:]
 
 
-def iterm_anim(cols, rows, cw, ch):
-    tag = "iterm anim %dx%d" % (cols, rows)
-    # the layout rule (term-layout.c): integer scale, centred above the free
-    # bottom row and the 5 pixels kept for sixel
+def iterm_geometry(cols, rows, cw, ch):
+    """Where the layout rule (term-layout.c) puts the picture: integer scale,
+    centred above the free bottom row and the 5 pixels kept for sixel."""
     ww, wh = cols * cw, (rows - 1) * ch - 5
     s = min(ww // 640, wh // 480)
     x, y = (ww - 640 * s) // 2, (wh - 480 * s) // 2
-    c0, px, r0, py = x // cw, x % cw, y // ch, y % ch
-    nc, nr = -(-(px + 640 * s) // cw), -(-(py + 480 * s) // ch)
-    tw, th = -(-nc // 16), -(-nr // 16)
-    t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "iterm"}, args=["100"],
-             size=(rows, cols, cols * cw, rows * ch))
-    check(t.wait_log("ready", 120), "%s: the animation plays" % tag)
-    t.type(b"q")
-    t.finish(60)
-    check("scale %d" % s in t.stderr and px and py, "%s: scale %d, the picture %d,%d into its first "
-          "cell: %r" % (tag, s, px, py, t.stderr))
-    imgs = [(int(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4)), m.group(5))
-            for m in ITERM_IMG.finditer(t.out)]
-    check(len(imgs) >= 3 and imgs[0][:4] == (r0 + 1, c0 + 1, nc, nr),
-          "%s: the first image is the whole box at its cell (%d images; %s)" %
-          (tag, len(imgs), [i[:4] for i in imgs[:3]]))
-    sizes = [len(i[4]) for i in imgs]
-    check(len(sizes) >= 3 and max(sizes[1:]) * 20 < sizes[0],
-          "%s: a frame after the first is far smaller than the whole picture (%s of %d bytes)"
-          % (tag, sizes[1:4], sizes[0] if sizes else 0))
+    g = dict(cols=cols, rows=rows, cw=cw, ch=ch, s=s, c0=x // cw, px=x % cw, r0=y // ch, py=y % ch)
+    g.update(nc=-(-(g["px"] + 640 * s) // cw), nr=-(-(g["py"] + 480 * s) // ch))
+    g.update(tw=-(-g["nc"] // 16), th=-(-g["nr"] // 16))
+    return g
+
+
+def iterm_images(out):
+    return [(int(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4)), m.group(5))
+            for m in ITERM_IMG.finditer(out)]
+
+
+def iterm_compose(tag, imgs, g):
+    """Pastes the images where they were placed; checks each is given in cells
+    at exactly its pixel size, on the tile grid, above the bottom row, that
+    the picture is the memory one and the box's cells beside it black."""
+    cols, rows, cw, ch, s = g["cols"], g["rows"], g["cw"], g["ch"], g["s"]
+    r0, c0, nr, nc, tw, th = g["r0"], g["c0"], g["nr"], g["nc"], g["tw"], g["th"]
     W, H = cols * cw, rows * ch
     screen = bytearray(W * H * 3)
     exact = True
@@ -443,7 +442,7 @@ def iterm_anim(cols, rows, cw, ch):
             screen[at:at + iw * 3] = line
     check(exact, "%s: every image is given in cells at exactly its pixel size, on the grid of %dx%d"
           "-cell tiles, above the bottom row" % (tag, tw, th))
-    ox, oy, bad = c0 * cw + px, r0 * ch + py, 0
+    ox, oy, bad = c0 * cw + g["px"], r0 * ch + g["py"], 0
     for yy in range(480 * s):
         want = ref_px[(yy // s) * 640 * 3:(yy // s + 1) * 640 * 3]
         if s > 1:
@@ -455,8 +454,30 @@ def iterm_anim(cols, rows, cw, ch):
     edge = [screen[((r0 * ch + yy) * W + c0 * cw) * 3:((r0 * ch + yy) * W + ox) * 3]
             for yy in range(nr * ch)]
     check(all(not any(e) for e in edge), "%s: black in the box's cells left of the picture" % tag)
+
+
+def iterm_anim(cols, rows, cw, ch):
+    tag = "iterm anim %dx%d" % (cols, rows)
+    g = iterm_geometry(cols, rows, cw, ch)
+    t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "iterm"}, args=["100"],
+             size=(rows, cols, cols * cw, rows * ch))
+    check(t.wait_log("ready", 120), "%s: the animation plays" % tag)
+    t.type(b"q")
+    t.finish(60)
+    check("scale %d" % g["s"] in t.stderr and g["px"] and g["py"], "%s: scale %d, the picture "
+          "%d,%d into its first cell: %r" % (tag, g["s"], g["px"], g["py"], t.stderr))
+    imgs = iterm_images(t.out)
+    check(len(imgs) >= 3 and imgs[0][:4] == (g["r0"] + 1, g["c0"] + 1, g["nc"], g["nr"]),
+          "%s: the first image is the whole box at its cell (%d images; %s)" %
+          (tag, len(imgs), [i[:4] for i in imgs[:3]]))
+    sizes = [len(i[4]) for i in imgs]
+    check(len(sizes) >= 3 and max(sizes[1:]) * 20 < sizes[0],
+          "%s: a frame after the first is far smaller than the whole picture (%s of %d bytes)"
+          % (tag, sizes[1:4], sizes[0] if sizes else 0))
+    iterm_compose(tag, imgs, g)
     later = [(r - 1, c - 1, r - 1 + h, c - 1 + w) for r, c, w, h, _ in imgs[1:]]
     # the square (40..71, 400..431): the screen's cells it touches (0-based, last one included)
+    s, px, py, r0, c0, cw, ch = g["s"], g["px"], g["py"], g["r0"], g["c0"], g["cw"], g["ch"]
     sq = (r0 + (py + 400 * s) // ch, c0 + (px + 40 * s) // cw, r0 + (py + 432 * s - 1) // ch,
           c0 + (px + 72 * s - 1) // cw)
     check(later and all(a <= sq[0] and c > sq[2] and b <= sq[1] and d > sq[3]
@@ -467,6 +488,46 @@ def iterm_anim(cols, rows, cw, ch):
 
 iterm_anim(120, 45, 6, 13)  # scale 1: the picture at pixel 40,43, 4 pixels into its cells
 iterm_anim(243, 92, 6, 13)  # scale 2: at 89,109, 5 pixels into its cells each way
+
+# the window made larger (SIGWINCH): the screen cleared, the whole picture
+# again at the new scale and place, exactly
+t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "iterm"}, args=["100"])
+check(t.wait_log("ready", 120), "iterm resize: the scene starts")
+t.wait(lambda: len(iterm_images(t.out)) >= 1, 10)
+n = len(t.out)
+g = iterm_geometry(243, 92, 6, 13)
+t.resize(92, 243, 243 * 6, 92 * 13)
+whole = b";width=%d;height=%d;" % (g["nc"], g["nr"])
+check(t.wait(lambda: t.out.find(whole, n) >= 0 and t.out.find(b"\a", t.out.find(whole, n)) >= 0, 60),
+      "iterm resize: a whole picture for the new window")
+t.type(b"q")
+t.finish(60)
+# from the clear on (a held-back animation frame may still have come before it)
+clear = t.out.find(b"\033[2J", n)
+imgs = iterm_images(t.out[clear:]) if clear >= 0 else []
+check(imgs and imgs[0][:4] == (g["r0"] + 1, g["c0"] + 1, g["nc"], g["nr"]),
+      "iterm resize: cleared, then the whole box at scale 2 (%s)" % [i[:4] for i in imgs[:2]])
+iterm_compose("iterm resize", imgs, g)
+check(t.out.endswith(LEAVE), "iterm resize: restored")
+
+# 14. symbols animation: after the first frame only the cells the square
+# touches are written (VT220, 160x60 cells: a cell per 4x8 pixels, the
+# square's cells columns 11..18, rows 51..54, 1-based)
+t = Term({"BGI_BACKEND": "term"}, answer=VT220, size=(60, 160, 0, 0), args=["100"])
+check(t.wait_log("ready", 60), "symbols anim: the animation plays")
+t.type(b"q")
+t.finish(60)
+pos = [(int(m.group(1)), int(m.group(2)), m.start()) for m in re.finditer(rb"\033\[(\d+);(\d+)H", t.out)]
+first = [p for p in pos if p[0] == 60][:1]  # the first frame ends with the box's last row
+after = [p for p in pos if first and p[2] > first[0][2]]
+rows_ = sorted(set(p[0] for p in after))
+check(first and len(after) >= 4 and rows_ == [51, 52, 53, 54] and all(p[1] == 11 for p in after),
+      "symbols anim: later frames write only the square's rows 51..54 from column 11: %d positions, "
+      "rows %s, columns %s" % (len(after), rows_, sorted(set(p[1] for p in after))))
+tail_bytes = len(t.out) - (first[0][2] if first else 0)
+check(first and tail_bytes * 5 < first[0][2],
+      "symbols anim: the first frame %d bytes, all later frames %d" % (first[0][2] if first else 0,
+                                                                      tail_bytes))
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

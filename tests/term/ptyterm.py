@@ -233,6 +233,17 @@ t.finish()
 check("16 colours" in t.stderr and b"38;5;" not in t.out and b"38;2;" not in t.out,
       "vt100: 16 colours: %r" % t.stderr)
 
+# iTerm2 answers no query that names its images: chafa's database (TERM_PROGRAM=iTerm.app)
+# decides, when the answers name neither sixel nor kitty
+t = Term({"BGI_BACKEND": "term", "TERM_PROGRAM": "iTerm.app", "TERM": "xterm-256color"},
+         answer=b"\033[4;585;720t\033[6;13;6t\033[8;45;120t\033[?62;22c")
+check(t.wait_log("ready"), "iterm db: the scene starts")
+t.type(b"q")
+t.finish()
+check("in iterm mode (chafa's terminal database: iTerm2 images)" in t.stderr and
+      b"\033]1337;File=inline=1;width=108;height=38;" in t.out,
+      "iterm db: iTerm2 images from chafa's database: %r" % t.stderr)
+
 # 5. BGI_TERM_MODE overrides what the terminal said; a wrong value is refused and said
 t = Term({"BGI_BACKEND": "term", "BGI_TERM_MODE": "symbols"}, size=(60, 160, 720, 585))
 check(t.wait_log("ready"), "override: the scene starts")

@@ -250,7 +250,11 @@ static void circle_offsets(long n)
  * off the destination's place within a 4 KiB page: with both at the same
  * offset (two equal malloc()s) glibc's memcpy takes its `rep movsb` path,
  * which on this AMD machine runs a 40 KB band at a tenth of its usual
- * speed, and the presents looked 5x faster than memcpy. */
+ * speed, and the presents looked 5x faster than memcpy. The destination
+ * starts on a 4 KiB page, as a mapped framebuffer does: malloc's 16 bytes
+ * past one split every other 32-byte store of the present across two cache
+ * lines (about 5%), while glibc's memcpy aligns its own stores. Both are
+ * timed on the same, aligned, destination. */
 static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
 {
     char label[64];
@@ -266,7 +270,7 @@ static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
     s.fmt = fmt;
     s.pitch = (size_t)s.w * (size_t)bgi_pixfmt_bytes(fmt);
     size_t bytes = s.pitch * (size_t)s.h;
-    s.base = malloc(bytes);
+    s.base = aligned_alloc(4096, (bytes + 4095) & ~(size_t)4095);
     uint8_t *src_block = malloc(bytes + 4096);
     uint8_t *src = src_block + ((uintptr_t)s.base + 2048 - (uintptr_t)src_block) % 4096;
     memset(s.base, 1, bytes);

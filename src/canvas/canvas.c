@@ -38,7 +38,12 @@ int bgi_canvas_widen(bgi_canvas *c)
         return 0;
     size_t n = (size_t)c->stride * (size_t)c->h;
     if (!c->px32) {
-        c->px32 = malloc(n * sizeof *c->px32);
+        /* On a cache line, as 640-cell rows then all are: the presents
+         * load 16 or 32 bytes at a time, and with malloc's 16 bytes past a
+         * page every other 32-byte load split across two lines (a 32-row
+         * band to RGB565 lost a sixth of its speed). */
+        size_t bytes = (n * sizeof *c->px32 + 63) & ~(size_t)63;
+        c->px32 = aligned_alloc(64, bytes);
         if (!c->px32) {
             c->widen_failed = true;
             return -ENOMEM;

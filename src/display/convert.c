@@ -266,10 +266,13 @@ static inline bgi_v16 plane_lookup(bgi_v16 plane, bgi_v16 ix) { return __builtin
 #define vpack_565(x) ((((x) >> 8) & 0xf800) | (((x) >> 5) & 0x07e0) | (((x) >> 3) & 0x001f))
 #define vpack_bgr565(x) vpack_565(vswap_rb(x))
 
-/* A row of n 32-bit cells onto s device rows from out (pitch apart), each
- * cell s x s pixels. */
-typedef void row32_fn(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in, int n,
-                      int s, const uint32_t *restrict dlut, const bgi_v16 *restrict planes);
+/* rows rows of n 32-bit cells (stride cells apart) from in, each onto s
+ * device rows from out (pitch apart), each cell s x s pixels. A call per
+ * rectangle, not per row: at scale 1 the call, the set-up of the
+ * constants and the saved registers cost a sixth of a 640-cell row. */
+typedef void row32_fn(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in,
+                      size_t stride, int n, int rows, int s, const uint32_t *restrict dlut,
+                      const bgi_v16 *restrict planes);
 struct bgi_row32_set {
     const char *isa;
     row32_fn *xrgb, *xbgr, *rgb565, *bgr565;
@@ -505,16 +508,16 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
         default: break;
         }
     }
+    if (row32) {
+        /* Written where it goes, each of the s rows in the same
+         * whole-vector stores, in order, that memcpy would make
+         * (write-only still): the row buffer cost a second pass over
+         * the same bytes. */
+        row32(dst, cv->dst.pitch, bgi_canvas_row32(page, r.y0) + r.x0, (size_t)page->stride, n,
+              r.y1 - r.y0 + 1, s, cv->dlut, planes);
+        return;
+    }
     for (int y = r.y0; y <= r.y1; y++) {
-        if (row32) {
-            /* Written where it goes, each of the s rows in the same
-             * whole-vector stores, in order, that memcpy would make
-             * (write-only still): the row buffer cost a second pass over
-             * the same bytes. */
-            row32(dst, cv->dst.pitch, bgi_canvas_row32(page, y) + r.x0, n, s, cv->dlut, planes);
-            dst += (size_t)s * cv->dst.pitch;
-            continue;
-        }
         if (fast) {
             fast(cv->row, bgi_canvas_row8(page, y) + r.x0, n, cv->dlut, cv->pairs);
         } else if (!page->wide) {

@@ -313,50 +313,73 @@ R32_SMALL_EMIT(small_emit2, 2)
 #endif
 
 /*
- * The row loop. Each group of GN cells is loaded once; the AND and the OR
- * of its vectors tell its kind (all true colours; all indices below 16;
- * else mixed, cell by cell), so that a row of one kind takes the same
- * branch every group, predicted, and reads its cells once: the row-wide
- * AND and OR passes of before cost as much as the conversion itself.
+ * The row loop. Each group of GN cells is loaded once into registers and
+ * told by kind: all true colours (the AND of its vectors has the flag), all
+ * indices below 16, else mixed (cell by cell). Each kind has a loop of its
+ * own that runs while the groups stay of that kind, so that a row of one
+ * kind goes round one tight loop: one predicted branch a group besides the
+ * loop's own, and its constants in registers. One loop with all kinds
+ * (the last kind tested first) put the true-colour body out of line, with
+ * its constants reloaded and two more taken branches every group: about a
+ * third of the time of a row to RGB565 at scale 1. Deciding per group, a
+ * kind change costs a mispredicted branch only where it happens; the
+ * row-wide AND and OR passes of before cost as much as the conversion.
  */
+#define R32_LOAD_GROUP(x, c)                                                                 \
+    VU x[GN / NV];                                                                           \
+    /* one load a vector, unrolled: as a loop, GCC made it a memcpy into the \
+     * stack, and the group went by memory */                                \
+    _Pragma("GCC unroll 8") for (int k = 0; k < GN / NV; k++) x[k] = R32(load)((c) + k * NV)
+#define R32_ALL_RGB(x)                                                                       \
+    __extension__({                                                                          \
+        VU all_ = x[0];                                                                      \
+        _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) all_ &= x[k];              \
+        R32_ALL(all_, BAREBGI_RGB_FLAG);                                                     \
+    })
 #define R32_DEFINE_ROW(NAME, T, PACK, CHUNK, EMIT, L)                                        \
     static inline __attribute__((always_inline)) void R32(NAME##_s)(                       \
-        uint8_t *restrict out, size_t pitch, const uint32_t *restrict in, int n,             \
-        const int s, const uint32_t *restrict dlut, const bgi_v16 *restrict planes)          \
+        uint8_t *restrict row_out, size_t pitch, const uint32_t *restrict row_in,            \
+        size_t stride, int n, int rows, const int s, const uint32_t *restrict dlut,          \
+        const bgi_v16 *restrict planes)                                                      \
     {                                                                                        \
         R32_SMALL_SETUP                                                                      \
-        bool small_first = false; /* the kind of the last group is tested first */           \
+        const size_t step = (size_t)GN * (size_t)s * sizeof(T);                              \
+        for (int y = 0; y < rows; y++, row_out += (size_t)s * pitch, row_in += stride) {     \
+        uint8_t *restrict out = row_out;                                                     \
+        const uint32_t *restrict in = row_in;                                                \
         int i = 0;                                                                           \
-        for (; i + GN <= n; i += GN, out += (size_t)GN * (size_t)s * sizeof(T)) {               \
-            const uint32_t *c = in + i;                                                      \
-            /* one load a vector, unrolled first: as a loop, GCC made it a       \
-             * memcpy into the stack, and the group went by memory */            \
-            VU x[GN / NV];                                                                    \
-            _Pragma("GCC unroll 8") for (int k = 0; k < GN / NV; k++)                         \
-                x[k] = R32(load)(c + k * NV);                                                \
-            if (small_first && R32(small_##EMIT)(out, pitch, x, s, &tab))                   \
-                continue;                                                                    \
-            VU all = x[0];                                                                   \
-            _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) all &= x[k];            \
-            if (R32_ALL(all, BAREBGI_RGB_FLAG)) {                                            \
+        while (i + GN <= n) {                                                                \
+            for (; i + GN <= n; i += GN, out += step) { /* true colours */                   \
+                R32_LOAD_GROUP(x, in + i);                                                   \
+                if (!R32_ALL_RGB(x))                                                         \
+                    break;                                                                   \
                 _Pragma("GCC unroll 8") for (int j = 0; j < GN / (L); j++)                    \
                     R32(EMIT)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch,               \
                               R32(CHUNK##_##PACK)(x + j * ((L) / NV)), s);                   \
-                small_first = false;                                                         \
-                continue;                                                                    \
             }                                                                                \
-            if (!small_first && R32(small_##EMIT)(out, pitch, x, s, &tab)) {                \
-                small_first = true;                                                          \
-                continue;                                                                    \
+            for (; i + GN <= n; i += GN, out += step) { /* indices below 16 */               \
+                R32_LOAD_GROUP(x, in + i);                                                   \
+                if (!R32(small_##EMIT)(out, pitch, x, s, &tab))                              \
+                    break;                                                                   \
             }                                                                                \
-            T v[GN];                                                                          \
-            for (int k = 0; k < GN; k++)                                                      \
+            if (i + GN > n)                                                                  \
+                break;                                                                       \
+            const uint32_t *c = in + i;                                                      \
+            {                                                                                \
+                R32_LOAD_GROUP(x, c);                                                        \
+                if (R32_ALL_RGB(x))                                                          \
+                    continue; /* small ones, then true colours: round again */               \
+            }                                                                                \
+            T v[GN]; /* mixed */                                                             \
+            for (int k = 0; k < GN; k++)                                                     \
                 v[k] = (T)CELL32(c[k], PACK);                                                \
             for (size_t j = 0; j < sizeof v / 16; j++) {                                     \
                 R32(q4u) d;                                                                  \
                 memcpy(&d, (const uint8_t *)v + 16 * j, sizeof d);                           \
                 R32(EMIT##q)(out + j * 16 * (size_t)s, pitch, d, s);                         \
             }                                                                                \
+            i += GN;                                                                         \
+            out += step;                                                                     \
         }                                                                                    \
         for (; i < n; i++, out += (size_t)s * sizeof(T)) {                                   \
             T v = (T)CELL32(in[i], PACK);                                                    \
@@ -364,16 +387,17 @@ R32_SMALL_EMIT(small_emit2, 2)
                 for (int j = 0; j < s; j++)                                                  \
                     memcpy(out + (size_t)r * pitch + (size_t)j * sizeof v, &v, sizeof v);    \
         }                                                                                    \
+        }                                                                                    \
     }                                                                                        \
     static void R32(NAME)(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in,  \
-                          int n, int s, const uint32_t *restrict dlut,                       \
-                          const bgi_v16 *restrict planes)                                    \
+                          size_t stride, int n, int rows, int s,                             \
+                          const uint32_t *restrict dlut, const bgi_v16 *restrict planes)     \
     {                                                                                        \
         switch (s) {                                                                         \
-        case 1: R32(NAME##_s)(out, pitch, in, n, 1, dlut, planes); break;                    \
-        case 2: R32(NAME##_s)(out, pitch, in, n, 2, dlut, planes); break;                    \
-        case 3: R32(NAME##_s)(out, pitch, in, n, 3, dlut, planes); break;                    \
-        default: R32(NAME##_s)(out, pitch, in, n, s, dlut, planes); break;                   \
+        case 1: R32(NAME##_s)(out, pitch, in, stride, n, rows, 1, dlut, planes); break;      \
+        case 2: R32(NAME##_s)(out, pitch, in, stride, n, rows, 2, dlut, planes); break;      \
+        case 3: R32(NAME##_s)(out, pitch, in, stride, n, rows, 3, dlut, planes); break;      \
+        default: R32(NAME##_s)(out, pitch, in, stride, n, rows, s, dlut, planes); break;     \
         }                                                                                    \
     }
 
@@ -394,3 +418,5 @@ static const row32_set R32(row32_set) = {
 #undef GN
 #undef R32_ALL
 #undef R32_NONE
+#undef R32_LOAD_GROUP
+#undef R32_ALL_RGB

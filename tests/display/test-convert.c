@@ -72,7 +72,7 @@ static void test_fit(void)
 /* A page with distinct colours everywhere: indices and true colours mixed. */
 
 /* Byte pages (never widened), as 16- and 256-colour programs leave them. */
-enum page_kind { PAGE_WIDE, PAGE_16, PAGE_MIXED, PAGE_W_RGB, PAGE_W_16, PAGE_W_ROWS };
+enum page_kind { PAGE_WIDE, PAGE_16, PAGE_MIXED, PAGE_W_RGB, PAGE_W_16, PAGE_W_ROWS, PAGE_W_RUNS };
 static bool kind_is_wide(enum page_kind k) { return k == PAGE_WIDE || k >= PAGE_W_RGB; }
 
 static uint32_t hash(uint32_t v) { return (v * 2654435761u) >> 13; }
@@ -106,7 +106,10 @@ static void fill_byte_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
  * PAGE_W_ROWS, by row: all true colour; all < 16; < 16 with one true colour
  * at a position that moves from row to row (every place of a group); < 16
  * with one index >= 16 moving likewise; < 16 with one index that has bits
- * above the low byte; any 32-bit value at all.
+ * above the low byte; any 32-bit value at all. PAGE_W_RUNS: every row runs
+ * of one kind each (true colour, < 16, any value) of 15 to 65 cells, around
+ * the group sizes, so that groups of every kind follow each other in every
+ * order at every place (the converter has a loop per kind).
  */
 static void fill_wide_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
 {
@@ -119,7 +122,20 @@ static void fill_wide_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
                 rgb |= 0xf8000000u; /* what ~index leaves */
             uint32_t v, row = (uint32_t)y % 6;
             bool here = x == (y * 5 + (int)seed) % c->w;
-            if (kind == PAGE_W_RGB || (kind == PAGE_W_ROWS && row == 0))
+            if (kind == PAGE_W_RUNS) {
+                /* the run that x is in: lengths 15..17, 31..33, 47..49, 63..65 */
+                uint32_t run = 0, at = 0, k;
+                for (;;) {
+                    k = hash(run * 977u + (uint32_t)y * 31u + seed);
+                    uint32_t len = 16u * (1 + k % 4) + (k >> 8) % 3 - 1;
+                    if ((uint32_t)x < at + len)
+                        break;
+                    at += len;
+                    run++;
+                }
+                row = (k >> 16) % 3 == 0 ? 0 : (k >> 16) % 3 == 1 ? 1 : 5;
+            }
+            if (kind == PAGE_W_RGB || (kind >= PAGE_W_ROWS && row == 0))
                 v = rgb;
             else if (kind == PAGE_W_16 || row == 1)
                 v = h & 15;
@@ -276,7 +292,7 @@ static void test_byte_pages(const uint32_t *lut, const uint32_t *lut2)
 static void test_wide_kinds(const uint32_t *lut, const uint32_t *lut2)
 {
     static const int starts[] = { 0, 1, 15, 33 }; /* around groups of 16 and 32 */
-    test_page_kinds(lut, lut2, PAGE_W_RGB, PAGE_W_ROWS, 69, starts, 4);
+    test_page_kinds(lut, lut2, PAGE_W_RGB, PAGE_W_RUNS, 69, starts, 4);
 }
 
 static void test_exhaustive(const uint32_t *lut)

@@ -168,7 +168,10 @@ struct arccoordstype {
  *   highest: VGAHI, 640x480, 16 colours); on return the mode used.
  * @pathtodriver: ignored (DOS path of the .BGI files); NULL and "" are fine.
  * Errors (graphresult and *graphdriver): grInvalidDriver, grInvalidMode,
- *   grNotDetected (no backend could be opened), grNoLoadMem.
+ *   grNotDetected (no backend could be opened), grNoLoadMem. A malformed
+ *   BGI_SIZE gives grInvalidMode, a malformed BGI_INPUT or BGI_SNAPSHOT
+ *   grIOerror (initwindow too); the reason is said on stderr and the
+ *   program's exit status becomes 2 whatever main returns.
  * The display is chosen by BGI_BACKEND (auto, drm, fbdev, memory).
  */
 void initgraph(int *graphdriver, int *graphmode, const char *pathtodriver);

@@ -6,10 +6,15 @@
  * environment, and nobody watches it: a key script, screen size or snapshot
  * name it cannot use would make it run on other keys, at another size, or
  * write bytes of another format, and its result would look right. So a
- * malformed value is reported with what is wrong and ends the program
- * (exit status 2, the usual "usage" status) before the display opens: the
- * library's one other ending of a program besides the unattended limit of
- * present.c, and nothing is open yet that would need restoring.
+ * malformed value is reported with what is wrong, and initgraph fails the
+ * way Borland's did for what it could not use: graphresult() is
+ * grInvalidMode for BGI_SIZE, grIOerror for BGI_INPUT (where the keys come
+ * from) and BGI_SNAPSHOT (where the picture goes), so a lab program that
+ * checks graphresult says its usual "Graphics error". The library never
+ * ends the program for it (a library that exit()s takes the program's own
+ * error handling away); instead the exit status the program ends with
+ * becomes 2, as lost snapshots make it 3, so a run whose program ignores
+ * graphresult does not pass unnoticed.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,19 +23,53 @@
 
 #include "internal.h"
 
-static int bad; /* problems found by this check */
+/* ---- the exit status of a run that was refused or lost its snapshot ---- */
 
-static void refuse(const char *what)
+static volatile int final_code; /* the first reason's, 0: the program's own */
+
+/* Registered before main runs, so it is the last exit handler (they run in
+ * reverse order): every other one, the program's and ours (closegraph at
+ * exit, the console's restore), has run when it replaces the status. */
+static void final_status(void)
+{
+    if (!final_code)
+        return;
+    fflush(NULL); /* _exit skips stdio's own flush */
+    _exit(final_code);
+}
+
+__attribute__((constructor)) static void register_final_status(void) { atexit(final_status); }
+
+static void set_final_status(int code)
+{
+    if (!final_code)
+        final_code = code;
+}
+
+void bgi_snapshot_lost(const char *path, int err)
+{
+    bgi_log_error("snapshot %s could not be written: %s; the program's exit status will be %d",
+                  path, strerror(-err), BGI_EXIT_SNAPSHOT_LOST);
+    set_final_status(BGI_EXIT_SNAPSHOT_LOST);
+}
+
+/* ---- the checks ---- */
+
+static int bad;  /* problems found by this check */
+static int code; /* graphresult() for the first of them */
+
+static void refuse(const char *what, int err)
 {
     bgi_log_error("%s", what);
-    bad++;
+    if (!bad++)
+        code = err;
 }
 
 static void check_script(void)
 {
     char why[512];
     if (bgi_input_check_script_env(why, sizeof why) != 0)
-        refuse(why);
+        refuse(why, grIOerror);
 }
 
 static void check_size(void)
@@ -44,7 +83,7 @@ static void check_size(void)
         return;
     snprintf(msg, sizeof msg, "BGI_SIZE=\"%.40s\" refused: %s (WxH in pixels, each 16..8192: at least "
              "two 8x8 characters, at most initwindow's 8192)", e, why);
-    refuse(msg);
+    refuse(msg, grInvalidMode);
 }
 
 static void check_snapshot(void)
@@ -55,52 +94,38 @@ static void check_snapshot(void)
     char msg[384];
     snprintf(msg, sizeof msg, "BGI_SNAPSHOT=\"%.200s\" refused: the name must end in .png or .ppm, the "
              "formats snapshots are written in", e);
-    refuse(msg);
+    refuse(msg, grIOerror);
 }
 
-static void end_if_bad(void)
+static const char *code_name(int err)
 {
-    if (!bad)
-        return;
-    bgi_log_error("not running the program with %s (exit status 2)",
-                  bad > 1 ? "these settings" : "this setting");
-    exit(2);
+    return err == grInvalidMode ? "grInvalidMode" : "grIOerror";
 }
 
-void bgi_check_environment(void)
+int bgi_check_environment(void)
 {
-    check_script();
+    bad = 0;
+    code = grOk;
     check_size();
-    check_snapshot();
-    end_if_bad();
-}
-
-void bgi_require_good_script(void)
-{
     check_script();
-    end_if_bad();
+    check_snapshot();
+    if (!bad)
+        return grOk;
+    bgi_log_error("initgraph fails because of %s: graphresult() is %s (%d), and the program's exit "
+                  "status will be %d", bad > 1 ? "these settings" : "this setting", code_name(code), code,
+                  BGI_EXIT_ENV_REFUSED);
+    set_final_status(BGI_EXIT_ENV_REFUSED);
+    return code;
 }
 
-/* ---- the exit status of a run that lost its snapshot ---- */
-
-static volatile int lost_snapshot;
-
-/* Registered before main runs, so it is the last exit handler (they run in
- * reverse order): every other one, the program's and ours (closegraph at
- * exit, the console's restore), has run when it replaces the status. */
-static void final_status(void)
+int bgi_require_good_script(void)
 {
-    if (!lost_snapshot)
-        return;
-    fflush(NULL); /* _exit skips stdio's own flush */
-    _exit(BGI_EXIT_SNAPSHOT_LOST);
-}
-
-__attribute__((constructor)) static void register_final_status(void) { atexit(final_status); }
-
-void bgi_snapshot_lost(const char *path, int err)
-{
-    bgi_log_error("snapshot %s could not be written: %s; the program's exit status will be %d",
-                  path, strerror(-err), BGI_EXIT_SNAPSHOT_LOST);
-    lost_snapshot = 1;
+    bad = 0;
+    check_script();
+    if (!bad)
+        return 0;
+    bgi_log_error("no keys are read: getch() gives Esc and kbhit() sees one every other call, as when the "
+                  "input has ended; the program's exit status will be %d", BGI_EXIT_ENV_REFUSED);
+    set_final_status(BGI_EXIT_ENV_REFUSED);
+    return -1;
 }

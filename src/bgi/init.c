@@ -115,8 +115,8 @@ int bgi_parse_size(const char *e, int *w, int *h, char *why, size_t whylen)
     return 0;
 }
 
-/* BGI_SIZE when it is set and valid (bgi_check_environment refused an
- * invalid one before anything opened). */
+/* BGI_SIZE when it is set and valid (bgi_check_environment has made
+ * initgraph fail on an invalid one before anything opened). */
 bool bgi_env_size(int *w, int *h)
 {
     const char *e = getenv("BGI_SIZE");
@@ -168,7 +168,9 @@ static void at_exit(void)
 static int open_graphics(struct bgi *g, int w, int h, int colors)
 {
     static bool atexit_done;
-    bgi_check_environment();
+    int refused = bgi_check_environment();
+    if (refused != grOk)
+        return refused; /* said; nothing opened, an open screen stays */
     if (g->opened)
         bgi_closegraph(g);
     if (alloc_pages(g, w, h) < 0)

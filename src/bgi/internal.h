@@ -128,12 +128,16 @@ int64_t bgi_aspect_ry(const struct bgi *g, int r);
 void bgi_record_arc(struct bgi *g, int64_t cx, int64_t cy, int64_t rx, int64_t ry, int st, int end);
 
 /* The environment a run is configured by, checked before anything opens
- * (environ.c): a malformed BGI_INPUT, BGI_SIZE or BGI_SNAPSHOT ends the
- * program with exit status 2, saying what is wrong, where and why. The
- * first checks them all (initgraph), the second BGI_INPUT alone (getch in
- * text mode). */
-void bgi_check_environment(void);
-void bgi_require_good_script(void);
+ * (environ.c): a malformed BGI_INPUT, BGI_SIZE or BGI_SNAPSHOT is said
+ * (what is wrong, where and why), and the program's exit status becomes
+ * BGI_EXIT_ENV_REFUSED whatever main returns; nothing ends the program.
+ * The first checks them all for initgraph and returns grOk or what
+ * graphresult() becomes (grInvalidMode for BGI_SIZE, grIOerror for the
+ * others; the first wrong one's in that order). The second checks BGI_INPUT
+ * alone for getch in text mode: 0, or -1 when no keys may be read. */
+#define BGI_EXIT_ENV_REFUSED 2
+int bgi_check_environment(void);
+int bgi_require_good_script(void);
 /* BGI_SIZE's syntax: WxH, decimal, each 16..8192 (init.c). Returns 0, or
  * -1 with why. */
 int bgi_parse_size(const char *s, int *w, int *h, char *why, size_t whylen);

@@ -98,6 +98,13 @@ static int tty_getch(void)
 
 static bgi_input text_input;
 static bool text_input_open;
+/* BGI_INPUT was malformed when text mode first looked for keys: no source
+ * is read (the program would run on the terminal's or stdin's keys instead
+ * of the script's), so the input has ended at once; kbhit's Esc alternates
+ * (refused_esc) so that both `while (!kbhit())` and `while (kbhit())
+ * getch();` end. */
+static bool script_refused;
+static bool refused_esc;
 
 /* Keys come from the terminal itself in text mode: before initgraph, and
  * after restorecrtmode when stdin is a VT, where its keyboard is on again
@@ -133,8 +140,9 @@ static bgi_input *input_of(struct bgi *g)
     if (g->opened)
         return &g->input;
     if (!text_input_open) {
-        bgi_require_good_script();
-        bgi_input_open(&text_input, false);
+        script_refused = bgi_require_good_script() < 0;
+        if (!script_refused)
+            bgi_input_open(&text_input, false);
         text_input_open = true;
     }
     return &text_input;
@@ -231,6 +239,10 @@ BGI_EXPORT int bgi_kbhit(struct bgi *g)
     bgi_input *in = input_of(g);
     if (!bgi_keyq_empty(&in->q) || bgi_input_poll(in, 0))
         return 1;
+    if (in == &text_input && script_refused) {
+        refused_esc = !refused_esc;
+        return refused_esc; /* the Esc getch then gives */
+    }
     if (!bgi_input_exhausted(in) || !g->opened || g->realtime)
         return 0;
     /* A kbhit() loop with no input left: 1 ms of virtual time per call,

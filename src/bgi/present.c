@@ -24,7 +24,10 @@ static uint64_t mono_us(void)
 static uint64_t mono_ms(void) { return mono_us() / 1000u; }
 
 /* The memory backend's last resort for unattended programs: the snapshot is
- * written by closegraph, then the program ends normally. */
+ * written by closegraph, then the program ends normally. The one exit() in
+ * the library (docs/HACKING.md's rule names it): a program looping for ever
+ * on a key that can never come would otherwise hang CI, and there is no
+ * error code it would look at. */
 static void end_unattended(struct bgi *g, const char *why, unsigned secs)
 {
     bgi_log_info("memory backend: %s %u s (virtual); ending the program (unattended programs "

@@ -58,7 +58,8 @@ void bgi_input_open(bgi_input *in, bool console)
 {
     in->console = console;
     /* quiet: an unset BGI_INPUT is the normal case, and a malformed one
-     * never gets here (bgi_require_good_script ended the program) */
+     * never gets here (initgraph failed on it, and text mode's getch reads
+     * no keys then: the bgi room's environ.c) */
     if (bgi_input_add_source(in, &bgi_source_script, true) == 0 &&
         bgi_script_source_has_mouse(&in->src[in->nsrc - 1])) {
         bgi_input_priv *p = bgi_input_priv_of(in);

@@ -3,7 +3,9 @@
  * of it. Prints "ran WxH" once initgraph succeeded, then reads as many keys
  * as argv[1] says (printing each as "key N"), draws a line, and ends with
  * closegraph. argv[1] "wait": loops on delay(10) until a signal ends it;
- * "spin": loops without calling the library at all.
+ * "spin": loops without calling the library at all; "text": no initgraph,
+ * a kbhit() wait, getch() and a kbhit() flush in text mode; "ignore":
+ * initgraph's result not looked at, as many lab programs do.
  */
 #include <graphics.h>
 #include <stdio.h>
@@ -12,12 +14,27 @@
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "text") == 0) {
+        while (!kbhit())
+            ;
+        printf("key %d\n", getch());
+        while (kbhit())
+            getch();
+        printf("flushed\n");
+        return 0;
+    }
     int gd = DETECT, gm;
     initgraph(&gd, &gm, "");
+    if (argc > 1 && strcmp(argv[1], "ignore") == 0) {
+        line(0, 0, 10, 10);
+        printf("getch %d\n", getch());
+        closegraph();
+        return 0;
+    }
     int err = graphresult();
     if (err != grOk) {
         printf("initgraph: %s\n", grapherrormsg(err));
-        return 3;
+        return 1; /* Borland's example: exit(1) */
     }
     printf("ran %dx%d\n", getmaxx() + 1, getmaxy() + 1);
     fflush(stdout);

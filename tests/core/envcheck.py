@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """envcheck.py PROG - what a lab program (envcheck.c) meets when its
 environment is slightly wrong: a malformed BGI_INPUT, BGI_SIZE or
-BGI_SNAPSHOT is said (what, where, why) and ends the run with a non-zero
-status before the program runs on it; a snapshot that cannot be written
-makes the exit status non-zero; a signal on the memory backend still writes
-the snapshot and says so."""
+BGI_SNAPSHOT is said (what, where, why), initgraph fails with Borland's
+code (the program's own "initgraph: <grapherrormsg>" and exit(1)), and the
+exit status becomes 2 even when the program ignores graphresult; in text
+mode a malformed BGI_INPUT reads no keys (Esc, kbhit loops end); a snapshot
+that cannot be written makes the exit status 3; a signal on the memory
+backend still writes the snapshot and says so."""
 import os
 import shlex
 import signal
@@ -55,11 +57,18 @@ bad_scripts = {
     "{f01}": "character 1: unknown key {f01}",
     "12\\b": "character 3: unknown escape \\b",
 }
+IOERR = "initgraph: Graphics I/O error\n"
+INVMODE = "initgraph: Invalid graphics mode for selected driver\n"
 for script, why in bad_scripts.items():
-    so, se = expect(f"BGI_INPUT={script!r}", {"BGI_INPUT": script}, 2, err=[why, "exit status 2"],
+    so, se = expect(f"BGI_INPUT={script!r}", {"BGI_INPUT": script}, 2, out=IOERR,
+                    err=[why, "graphresult() is grIOerror (-12)", "exit status will be 2"],
                     args=["1"], stdin=b"x")
     if "ran" in so:
         fail(f"BGI_INPUT={script!r}: the program ran")
+    # text mode, no initgraph: no key read (not stdin's x instead), the kbhit loops end
+    expect(f"BGI_INPUT={script!r} text mode", {"BGI_INPUT": script}, 2, out="key 27\nflushed\n",
+           err=[why, "no keys are read", "exit status will be 2"], args=["text"], stdin=b"x")
+expect("BGI_INPUT good, text mode", {"BGI_INPUT": "ab"}, 0, out="key 97\nflushed\n", args=["text"])
 # well-formed: the keys arrive, in order, with the new names
 expect("BGI_INPUT good", {"BGI_INPUT": "a{bs}{enter}{f11}"}, 0,
        out="ran 640x480\nkey 97\nkey 8\nkey 13\nkey 0\nkey 133\n", args=["5"])
@@ -80,20 +89,25 @@ bad_sizes = {
     " 800x600": "the width is not a decimal number",
 }
 for v, why in bad_sizes.items():
-    so, _ = expect(f"BGI_SIZE={v!r}", {"BGI_SIZE": v}, 2, err=[f'BGI_SIZE="{v}" refused: {why}', "16..8192",
-                                                               "exit status 2"])
+    so, _ = expect(f"BGI_SIZE={v!r}", {"BGI_SIZE": v}, 2, out=INVMODE,
+                   err=[f'BGI_SIZE="{v}" refused: {why}', "16..8192", "graphresult() is grInvalidMode (-10)",
+                        "exit status will be 2"])
     if "ran" in so:
         fail(f"BGI_SIZE={v!r}: the program ran")
 for v, size in {"800x600": "800x600", "800X600": "800x600", "16x16": "16x16", "8192x16": "8192x16"}.items():
     expect(f"BGI_SIZE={v!r}", {"BGI_SIZE": v}, 0, out=f"ran {size}\n")
-# two wrong settings: both said, one exit
-expect("BGI_SIZE and BGI_INPUT wrong", {"BGI_SIZE": "1x1", "BGI_INPUT": "{x}"}, 2,
-       err=["BGI_SIZE=\"1x1\" refused", "unknown key {x}", "these settings"])
+# two wrong settings: both said, BGI_SIZE's code
+expect("BGI_SIZE and BGI_INPUT wrong", {"BGI_SIZE": "1x1", "BGI_INPUT": "{x}"}, 2, out=INVMODE,
+       err=["BGI_SIZE=\"1x1\" refused", "unknown key {x}", "these settings", "grInvalidMode"])
+# a program that ignores graphresult: nothing drawn, getch gives Esc (stdin ended), still status 2
+so, _ = expect("BGI_SIZE wrong, graphresult ignored", {"BGI_SIZE": "1x1"}, 2, out="getch 27\n",
+               err=["refused", "exit status will be 2"], args=["ignore"])
 
 # ---- BGI_SNAPSHOT: .png or .ppm, and a lost snapshot is a failed run ----
 for v in ("x.jpg", "noext", "shot.png.bak", tmp):
-    so, _ = expect(f"BGI_SNAPSHOT={v!r}", {"BGI_SNAPSHOT": v}, 2,
-                   err=["refused: the name must end in .png or .ppm", "exit status 2"])
+    so, _ = expect(f"BGI_SNAPSHOT={v!r}", {"BGI_SNAPSHOT": v}, 2, out=IOERR,
+                   err=["refused: the name must end in .png or .ppm", "graphresult() is grIOerror (-12)",
+                        "exit status will be 2"])
     if "ran" in so:
         fail(f"BGI_SNAPSHOT={v!r}: the program ran")
 for ext, magic in ((".png", b"\x89PNG"), (".PPM", b"P6\n640 480\n255\n")):

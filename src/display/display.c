@@ -22,9 +22,10 @@ const bgi_backend_ops *const bgi_backends[] = {
 };
 
 /* Opens one backend. Its reason for failing goes to why[] (prefixed with its
- * name); the caller decides how loudly to say it. */
+ * name), and whether it refused a setting the user gave to *refused; the
+ * caller decides how loudly to say it. */
 static int try_open(bgi_display *d, const bgi_backend_ops *ops, int w, int h, bool probing,
-                    char *why, size_t whylen)
+                    char *why, size_t whylen, bool *refused)
 {
     char own[256] = "";
     memset(d, 0, sizeof *d);
@@ -33,44 +34,73 @@ static int try_open(bgi_display *d, const bgi_backend_ops *ops, int w, int h, bo
     d->h = h;
     d->probing = probing;
     int rc = ops->open(d, w, h, own, sizeof own);
+    *refused = false;
     if (rc == 0)
         return 0;
     if (rc > 0)
         rc = -EIO;
     snprintf(why, whylen, "%s: %s", ops->name, own[0] ? own : strerror(-rc));
+    *refused = d->refused_setting;
     memset(d, 0, sizeof *d);
     return rc;
 }
 
 enum { MAX_BACKENDS = 8 };
 
+/* A setting the user gave that a backend refused, now that another one
+ * draws: a notice (shown without BGI_DEBUG), naming what is used instead,
+ * for a BGI_MODE with a typo silently showing fbdev's mode would look like
+ * the setting does nothing. */
+static void say_refused(const bgi_display *d, char (*why)[256], const bool *refused, int nwhy)
+{
+    for (int k = 0; k < nwhy; k++) {
+        if (!refused[k])
+            continue;
+        if (d->dev_w > 0)
+            bgi_log_info("%s; drawing with %s instead (%dx%d%s%s)", why[k], d->ops->name, d->dev_w,
+                         d->dev_h, d->format ? ", " : "", d->format ? d->format : "");
+        else
+            bgi_log_info("%s; drawing with %s instead", why[k], d->ops->name);
+    }
+}
+
 /*
  * auto: each backend in turn. A failed probe is only a debug message at
  * once (an fbdev-only machine must not print "no DRM device" on every run);
  * its reason is kept, and all of them are shown as errors only when no
  * display opens and the memory fallback takes over, which is when the user
- * needs to know why. -EBUSY (another program draws on this console or owns
- * the DRM device here) ends the search: another device on the same screen
- * would draw invisibly, and the memory fallback would hide the refusal.
+ * needs to know why; a refused setting of the user's is a notice when
+ * another display opens (say_refused). -EBUSY (another program draws on
+ * this console or owns the DRM device here) ends the search: another device
+ * on the same screen would draw invisibly, and the memory fallback would
+ * hide the refusal.
  */
-static int open_auto(bgi_display *d, int w, int h)
+int bgi_display_open_auto(bgi_display *d, const bgi_backend_ops *const *list, int w, int h)
 {
     char why[MAX_BACKENDS][256];
+    bool refused[MAX_BACKENDS];
     int nwhy = 0, rc = -ENODEV;
-    for (int i = 0; bgi_backends[i]; i++) {
-        const bgi_backend_ops *ops = bgi_backends[i];
+    for (int i = 0; list[i]; i++) {
+        const bgi_backend_ops *ops = list[i];
         if (ops == &bgi_backend_memory)
             for (int k = 0; k < nwhy; k++)
                 bgi_log_error("%s", why[k]);
-        char *slot = why[nwhy < MAX_BACKENDS ? nwhy : MAX_BACKENDS - 1];
-        rc = try_open(d, ops, w, h, true, slot, sizeof why[0]);
-        if (rc == 0)
+        int slot = nwhy < MAX_BACKENDS ? nwhy : MAX_BACKENDS - 1;
+        rc = try_open(d, ops, w, h, true, why[slot], sizeof why[0], &refused[slot]);
+        if (rc == 0) {
+            if (ops != &bgi_backend_memory)
+                say_refused(d, why, refused, nwhy);
             return 0;
+        }
         if (rc == -EBUSY) {
-            bgi_log_error("%s", slot);
+            for (int k = 0; k < nwhy; k++)
+                if (refused[k])
+                    bgi_log_error("%s", why[k]);
+            bgi_log_error("%s", why[slot]);
             return rc;
         }
-        bgi_log_debug("%s (trying the next backend)", slot);
+        if (!refused[slot])
+            bgi_log_debug("%s (trying the next backend)", why[slot]);
         if (nwhy < MAX_BACKENDS)
             nwhy++;
     }
@@ -82,11 +112,12 @@ int bgi_display_open(bgi_display *d, const char *name, int w, int h)
     if (!name)
         name = getenv("BGI_BACKEND");
     if (!name || !*name || strcmp(name, "auto") == 0)
-        return open_auto(d, w, h);
+        return bgi_display_open_auto(d, bgi_backends, w, h);
     for (int i = 0; bgi_backends[i]; i++)
         if (strcmp(bgi_backends[i]->name, name) == 0) {
             char why[256];
-            int rc = try_open(d, bgi_backends[i], w, h, false, why, sizeof why);
+            bool refused;
+            int rc = try_open(d, bgi_backends[i], w, h, false, why, sizeof why, &refused);
             if (rc)
                 bgi_log_error("%s", why);
             return rc;

@@ -64,6 +64,11 @@ typedef struct bgi_display {
     /* Set by bgi_display_open while `auto` tries backends: a real backend
      * then refuses to draw without a VT it can own (e.g. under X or ssh). */
     bool probing;
+    /* Set by a backend whose open failed only because it refused a value
+     * the user set (drm: BGI_MODE, BGI_DRM_FORMAT; its why names it): when
+     * auto then draws on another backend, that is said as a notice, not a
+     * debug line, since the user did not get what was asked for. */
+    bool refused_setting;
     /* What the device shows, for messages and tests (0 / NULL on memory):
      * device size, integer scale, position of logical (0,0), pixel format.
      * term: dev_w x dev_h is the largest picture the window shows (at scale
@@ -90,7 +95,9 @@ extern const bgi_backend_ops bgi_backend_term; /* defined only when built with l
 /*
  * Opens the backend named by `name`; NULL means the environment's
  * BGI_BACKEND, and that unset, empty or "auto" means each in turn. For
- * auto, a failed probe is a debug message when a later display opens; when
+ * auto, a failed probe is a debug message when a later display opens (a
+ * notice, naming what was used instead, when it refused a setting the user
+ * gave: refused_setting); when
  * only the memory fallback is left, every probe's reason is reported as one
  * error line "barebgi: <backend>: <why>" (through the log handler) first. A
  * backend answering -EBUSY (the console or device is another live
@@ -98,6 +105,9 @@ extern const bgi_backend_ops bgi_backend_term; /* defined only when built with l
  * backend's failure is reported as an error. Returns 0 or a negative errno.
  */
 int bgi_display_open(bgi_display *d, const char *name, int w, int h);
+/* auto over the NULL-terminated list (bgi_backends; a test's own list of
+ * stand-ins to check the choice and what it says). */
+int bgi_display_open_auto(bgi_display *d, const bgi_backend_ops *const *list, int w, int h);
 /* Closes the backend (restoring the console and the saved mode); safe to call twice. */
 void bgi_display_close(bgi_display *d);
 

@@ -44,7 +44,8 @@ typedef struct drm_out {
  * CRTC and the pixel format the primary plane takes (BGI_DRM_FORMAT, or
  * bgi_drm_choose_format's choice). Fills o (fd open,
  * master held, the connector's modes copied). Returns 0 or a negative errno
- * with one line in why[]. */
+ * with one line in why[]; -EINVAL only when BGI_MODE or BGI_DRM_FORMAT was
+ * refused (malformed, or not what the display offers: why[] names it). */
 int bgi_drm_setup(drm_out *o, int w, int h, char *why, size_t whylen);
 /* The pixel format for a primary plane that takes formats[0..n-1] (known:
  * false when the driver gave no plane list): with want (BGI_DRM_FORMAT's

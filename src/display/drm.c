@@ -200,6 +200,7 @@ static int drm_open(bgi_display *d, int w, int h, char *why, size_t whylen)
     int rc = bgi_drm_setup(o, w, h, why, whylen);
     if (rc == -EBUSY && !bgi_console_own_vt())
         rc = -EPERM; /* not on a console (a desktop's terminal): auto may try the others */
+    d->refused_setting = rc == -EINVAL;
     if (rc) {
         free(o);
         return rc;

@@ -1,6 +1,8 @@
 /*
  * test-open.c - choosing a backend: by name, by BGI_BACKEND, unknown names,
- * and `auto` falling back past missing devices with one line each.
+ * `auto` falling back past missing devices with one line each, and (with
+ * stand-in backends) a setting the user gave that a backend refused said
+ * as a notice naming what drew instead.
  */
 #include <errno.h>
 #include <stdarg.h>
@@ -13,6 +15,106 @@
 #include "display/display.h"
 #include "check.h"
 #include "../logcapture.h"
+
+/* ---- stand-ins for auto's choice: a "drm" that refuses a setting or
+ * fails plainly, an "fbdev" that opens ---- */
+
+static int refuse_open(bgi_display *d, int w, int h, char *why, size_t whylen)
+{
+    (void)w, (void)h;
+    snprintf(why, whylen, "/dev/dri/card0: BGI_MODE=1234x567: the display has no such mode "
+             "(it has: 1280x960 640x480)");
+    d->refused_setting = true;
+    return -EINVAL;
+}
+
+static int missing_open(bgi_display *d, int w, int h, char *why, size_t whylen)
+{
+    (void)d, (void)w, (void)h;
+    snprintf(why, whylen, "/dev/dri/card*: no DRM device");
+    return -ENOENT;
+}
+
+static int busy_open(bgi_display *d, int w, int h, char *why, size_t whylen)
+{
+    (void)d, (void)w, (void)h;
+    snprintf(why, whylen, "/dev/fb0: another graphics program is running on this console");
+    return -EBUSY;
+}
+
+static int fb_open(bgi_display *d, int w, int h, char *why, size_t whylen)
+{
+    (void)w, (void)h, (void)why, (void)whylen;
+    d->dev_w = 1024;
+    d->dev_h = 768;
+    d->format = "RGB565";
+    return 0;
+}
+
+static void no_close(bgi_display *d) { (void)d; }
+
+static const bgi_backend_ops refusing = { .name = "drm", .open = refuse_open, .close = no_close };
+static const bgi_backend_ops missing = { .name = "drm", .open = missing_open, .close = no_close };
+static const bgi_backend_ops busy = { .name = "fbdev", .open = busy_open, .close = no_close };
+static const bgi_backend_ops opening = { .name = "fbdev", .open = fb_open, .close = no_close };
+
+/* every line with its priority, debug ones too */
+static char plog[4096];
+
+static void capture_prio(enum bgi_log_priority prio, const char *fmt, va_list ap)
+{
+    size_t n = strlen(plog);
+    const char *tag = prio <= BGI_LOG_ERROR ? "E " : prio <= BGI_LOG_INFO ? "I " : "D ";
+    snprintf(plog + n, sizeof plog - n, "%s", tag);
+    n = strlen(plog);
+    vsnprintf(plog + n, sizeof plog - n, fmt, ap);
+    n = strlen(plog);
+    if (n + 1 < sizeof plog)
+        strcpy(plog + n, "\n");
+}
+
+static void check_refused_notice(void)
+{
+    bgi_display d;
+    bgi_set_log_handler(capture_prio);
+    static const char refused_line[] =
+        "drm: /dev/dri/card0: BGI_MODE=1234x567: the display has no such mode (it has: 1280x960 "
+        "640x480); drawing with fbdev instead (1024x768, RGB565)";
+
+    /* refused, then fbdev opens: one notice at info level, no debug line */
+    plog[0] = 0;
+    const bgi_backend_ops *const l1[] = { &refusing, &opening, &bgi_backend_memory, NULL };
+    CHECK(bgi_display_open_auto(&d, l1, 640, 480) == 0 && d.ops == &opening, "fbdev after a refusal");
+    char want[512];
+    snprintf(want, sizeof want, "I %s\n", refused_line);
+    CHECK(strcmp(plog, want) == 0, "the notice, alone: %s", plog);
+    CHECK(!d.refused_setting, "the open backend carries no refusal");
+
+    /* a plain failure stays a debug line */
+    plog[0] = 0;
+    const bgi_backend_ops *const l2[] = { &missing, &opening, &bgi_backend_memory, NULL };
+    CHECK(bgi_display_open_auto(&d, l2, 640, 480) == 0 && d.ops == &opening, "fbdev after no drm");
+    CHECK(strcmp(plog, "D drm: /dev/dri/card*: no DRM device (trying the next backend)\n") == 0,
+          "only debug: %s", plog);
+
+    /* nothing else opens: the refusal is an error with the others, before memory */
+    plog[0] = 0;
+    const bgi_backend_ops *const l3[] = { &refusing, &bgi_backend_memory, NULL };
+    CHECK(bgi_display_open_auto(&d, l3, 640, 480) == 0 && d.ops == &bgi_backend_memory, "memory");
+    CHECK(strncmp(plog, "E drm: /dev/dri/card0: BGI_MODE=1234x567: the display has no such mode", 70) == 0 &&
+              !strstr(plog, "instead") && !strstr(plog, "I "),
+          "an error, no notice: %s", plog);
+    bgi_display_close(&d);
+
+    /* a busy fbdev after the refusal: both said, as errors */
+    plog[0] = 0;
+    const bgi_backend_ops *const l4[] = { &refusing, &busy, &bgi_backend_memory, NULL };
+    CHECK(bgi_display_open_auto(&d, l4, 640, 480) == -EBUSY, "busy ends auto");
+    CHECK(strstr(plog, "E drm: /dev/dri/card0: BGI_MODE=1234x567") &&
+              strstr(plog, "E fbdev: /dev/fb0: another graphics program"),
+          "both errors: %s", plog);
+    bgi_set_log_handler(capture);
+}
 
 int main(void)
 {
@@ -90,5 +192,6 @@ int main(void)
     CHECK(bgi_backends[i] && strcmp(bgi_backends[i++]->name, "term") == 0, "then term");
 #endif
     CHECK(bgi_backends[i] == &bgi_backend_memory && bgi_backends[i + 1] == NULL, "memory last");
+    check_refused_notice();
     return check_result("test-open");
 }

@@ -528,6 +528,17 @@ for t in $TESTS; do
         # fbdev opens: drm's reason is a debug message
         which_test missing fbdev "drm: /dev/dri/card7: No such file or directory" \
             env BGI_DEBUG=1 BGI_DRM_DEVICE=/dev/dri/card7 bgiprobe which ;;
+    fallback-refused)
+        # a BGI_MODE or BGI_DRM_FORMAT that DRM refuses: fbdev draws, and a
+        # notice (no BGI_DEBUG) names the refused value and what drew instead
+        which_test refused-mode fbdev \
+            "drm: /dev/dri/card0: BGI_MODE=1234x567: the display has no such mode (it has: 1280x960" \
+            env BGI_MODE=1234x567 bgiprobe which
+        which_test refused-mode-instead fbdev "; drawing with fbdev instead (1280x960, XRGB8888)" \
+            env BGI_MODE=1234x567 bgiprobe which
+        which_test refused-format fbdev \
+            "drm: /dev/dri/card0: BGI_DRM_FORMAT=RGB332: expected XRGB8888, RGB565 or XBGR8888; drawing with fbdev instead (" \
+            env BGI_DRM_FORMAT=RGB332 bgiprobe which ;;
     fallback-nodrm)
         # fbdev opens: the failed drm probe is said only with BGI_DEBUG
         out=$(bgiprobe which 2>&1)

@@ -53,7 +53,7 @@ CONFIGS = {
         mods=["bochs", "xhci_pci", "usbhid", "hid_generic"], later=["psmouse", "pcspkr"],
         wait=["/dev/dri/card0", "/dev/fb0"], drm=1, sound=1,
         tests="show-auto show-drm show-drm1 show-fbdev restore-drm restore-fbdev repair-drm "
-              "vt-drm vt-fbdev fallback-missing fallback-unreadable fallback-novt video-user "
+              "vt-drm vt-fbdev fallback-missing fallback-refused fallback-unreadable fallback-novt video-user "
               "lab-drm lab-fbdev labrestore-drm ask-drm crtmode-drm conio-drm quit-drm kiosk labfallback mouse-drm mouse-fbdev "
               "hotplug-drm syndrop-drm sound maxsize-drm maxsize-fbdev"),
     # 16 MB of video memory (QEMU's default) and a 1280x800 panel: the

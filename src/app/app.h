@@ -10,6 +10,13 @@ enum { EXIT_USAGE = 2 };
 /* cli.c */
 /* argv with every "--name=value" split in two (args.c); *argc updated. */
 char **split_option_values(int *argc, char **argv);
+/* When arg is an option's "=value": says on stderr "CMD: --no-quit takes no
+ * value (given as --no-quit=1)" and returns 1; else 0. */
+int flag_given_value(const char *cmd, const char *arg);
+/* Says on stderr that `cmd` ("bgilab kiosk") did not expect arg: as
+ * flag_given_value when it is an option's "=value", else the argument with
+ * what cmd takes (`takes`: "--idle SECONDS, --no-quit, ..."). */
+void unexpected_argument(const char *cmd, const char *arg, const char *takes);
 int cmd_list(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_help(int argc, char **argv);

@@ -6,9 +6,12 @@
  * place now splits every "--name=value" into "--name" "value" before any
  * command sees it, so both forms mean the same everywhere, "--name=" being
  * an empty value. An option that takes no value then meets its "value" as
- * an unexpected argument, and says so.
+ * an argument of its own; value_of_option() tells which option it was
+ * split from, so the error names that option ("--no-quit takes no value"),
+ * not a lone '1'.
  */
 #include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,10 +22,24 @@
  * leak LeakSanitizer reported). */
 static char **split_argv;
 static char *split_names;
+/* split_from[i]: the option name whose value split_argv[i] is, else NULL */
+static const char **split_from;
+static int split_n;
 static void free_split(void)
 {
     free(split_argv);
     free(split_names);
+    free(split_from);
+}
+
+/* The option ("--no-quit") whose "=value" arg was in argv (--no-quit=1 gave
+ * "--no-quit" "1": the "1"), or NULL. */
+static const char *value_of_option(const char *arg)
+{
+    for (int i = 0; i < split_n; i++)
+        if (split_argv[i] == arg)
+            return split_from[i];
+    return NULL;
 }
 
 char **split_option_values(int *argc, char **argv)
@@ -41,9 +58,11 @@ char **split_option_values(int *argc, char **argv)
         total += strlen(argv[i]) + 1;
     char **out = calloc((size_t)*argc + (size_t)extra + 1, sizeof *out);
     char *names = malloc(total + 1), *next = names;
-    if (!out || !names) {
+    const char **from = calloc((size_t)*argc + (size_t)extra + 1, sizeof *from);
+    if (!out || !names || !from) {
         free(out);
         free(names);
+        free(from);
         return argv; /* the commands then see the joined form, as before */
     }
     int n = 0;
@@ -61,6 +80,7 @@ char **split_option_values(int *argc, char **argv)
         memcpy(next, a, len);
         next[len] = 0;
         out[n++] = next;
+        from[n] = next;
         next += len + 1;
         out[n++] = (char *)eq + 1;
     }
@@ -68,6 +88,26 @@ char **split_option_values(int *argc, char **argv)
     *argc = n;
     split_argv = out;
     split_names = names;
+    split_from = from;
+    split_n = n;
     atexit(free_split);
     return out; /* lives as long as the program */
+}
+
+int flag_given_value(const char *cmd, const char *arg)
+{
+    const char *opt = value_of_option(arg);
+    if (opt)
+        fprintf(stderr, "%s: %s takes no value (given as %s=%s)\n", cmd, opt, opt, arg);
+    return opt != NULL;
+}
+
+void unexpected_argument(const char *cmd, const char *arg, const char *takes)
+{
+    if (flag_given_value(cmd, arg))
+        return;
+    if (arg[0] == '-')
+        fprintf(stderr, "%s: unknown option '%s'; %s takes: %s\n", cmd, arg, cmd, takes);
+    else
+        fprintf(stderr, "%s: unexpected argument '%s'; %s takes: %s\n", cmd, arg, cmd, takes);
 }

@@ -391,6 +391,8 @@ int cmd_check(int argc, char **argv)
             continue;
         }
         if (strncmp(opt, "--", 2) != 0) {
+            if (flag_given_value("bgilab check", opt)) /* --text=1: not a PROGRAM named 1 */
+                return EXIT_USAGE;
             if (prog) {
                 fprintf(stderr, "bgilab check: unexpected argument '%s' (one PROGRAM)\n", opt);
                 return EXIT_USAGE;

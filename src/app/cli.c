@@ -157,7 +157,7 @@ int cmd_list(int argc, char **argv)
         return 0;
     }
     if (argc >= 2) {
-        fprintf(stderr, "bgilab list: unexpected argument '%s'\n", argv[1]);
+        unexpected_argument("bgilab list", argv[1], "nothing (or --help)");
         return EXIT_USAGE;
     }
     for (int i = 0; i < lab_module_count(); i++) {
@@ -174,7 +174,8 @@ int parse_params(struct lab_args *a, int argc, char **argv, int from,
     for (int i = from; i < argc; i++) {
         const char *opt = argv[i];
         if (strncmp(opt, "--", 2) != 0) {
-            fprintf(stderr, "bgilab: unexpected argument '%s' (parameters are --NAME VALUE)\n", opt);
+            if (!flag_given_value("bgilab", opt))
+                fprintf(stderr, "bgilab: unexpected argument '%s' (parameters are --NAME VALUE)\n", opt);
             return -1;
         }
         int takes = 0;

@@ -23,8 +23,6 @@
 
 /* /etc/bgilab/kiosk.conf as read at start (NULL: every experiment, no report). */
 static const struct kiosk_conf *kconf;
-/* --no-quit: the menu is not left by Esc or q. */
-static int menu_no_quit;
 
 static int menu_count(void) { return kconf && kconf->nmenu ? kconf->nmenu : lab_module_count(); }
 static const struct lab_module *menu_at(int i)
@@ -32,7 +30,9 @@ static const struct lab_module *menu_at(int i)
     return kconf && kconf->nmenu ? kconf->menu[i] : lab_module_at(i);
 }
 
-static void draw_menu(int sel)
+/* no_quit (--no-quit): the menu is not left by Esc or q, so its footer
+ * does not offer it. */
+static void draw_menu(int sel, int no_quit)
 {
     graphdefaults();
     cleardevice();
@@ -58,7 +58,7 @@ static void draw_menu(int sel)
             ui_text(U(4), getmaxy() - U(len > cols ? 34 : 22) + U(12) * line, LIGHTRED, "%.*s", cols,
                     kconf->problems + at);
     }
-    ui_footer(menu_no_quit ? "Up/Down choose   Enter open   H help"
+    ui_footer(no_quit ? "Up/Down choose   Enter open   H help"
                            : "Up/Down choose   Enter open   H help   Esc quit");
 }
 
@@ -285,10 +285,9 @@ static int form(const struct lab_module *m)
 int kiosk_run(unsigned idle_ms, int no_quit)
 {
     play_idle_ms = idle_ms;
-    menu_no_quit = no_quit;
     int sel = 0, n = menu_count();
     for (;;) {
-        draw_menu(sel);
+        draw_menu(sel, no_quit);
         int c = read_key(0);
         switch (c) {
         case KEY_ESC:
@@ -342,7 +341,17 @@ int cmd_kiosk(int argc, char **argv)
                  "  on the memory backend. Without a display it says so and exits 1.");
             return 0;
         }
-        if (!strcmp(argv[i], "--idle") && i + 1 < argc) {
+        static const char *const needs_value[][2] = {
+            { "--idle", "a number of seconds (0..86400)" },
+            { "--config", "a FILE (the kiosk settings)" },
+            { "--snapshot-dir", "a DIR (an existing directory)" },
+        };
+        for (size_t k = 0; k < sizeof needs_value / sizeof needs_value[0]; k++)
+            if (!strcmp(argv[i], needs_value[k][0]) && i + 1 >= argc) {
+                fprintf(stderr, "bgilab kiosk: %s takes %s\n", argv[i], needs_value[k][1]);
+                return EXIT_USAGE;
+            }
+        if (!strcmp(argv[i], "--idle")) {
             char *end;
             long s = strtol(argv[i + 1], &end, 10);
             if (*argv[i + 1] == '\0' || *end != '\0' || s < 0 || s > 86400) {
@@ -359,12 +368,12 @@ int cmd_kiosk(int argc, char **argv)
             no_quit = 1;
             continue;
         }
-        if (!strcmp(argv[i], "--config") && i + 1 < argc) {
+        if (!strcmp(argv[i], "--config")) {
             conf_path = argv[++i];
             conf_required = 1;
             continue;
         }
-        if (!strcmp(argv[i], "--snapshot-dir") && i + 1 < argc) {
+        if (!strcmp(argv[i], "--snapshot-dir")) {
             char err[300];
             if (play_set_snapshot_dir(argv[++i], err, sizeof err) < 0) {
                 fprintf(stderr, "bgilab kiosk: %s\n", err);
@@ -372,7 +381,8 @@ int cmd_kiosk(int argc, char **argv)
             }
             continue;
         }
-        fprintf(stderr, "bgilab kiosk: unexpected argument '%s'\n", argv[i]);
+        unexpected_argument("bgilab kiosk", argv[i],
+                            "--config FILE, --idle SECONDS, --no-quit, --snapshot-dir DIR");
         return EXIT_USAGE;
     }
     kiosk_conf_load(&conf, conf_path, conf_required);

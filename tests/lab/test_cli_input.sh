@@ -23,8 +23,27 @@ check "run --step=1 --trace again" 0 "$B" run bresenham-line --step=1 --trace
 cmp -s "$T/out" "$T/step-space" || { echo "FAIL: --step=1 and --step 1 differ"; fail=1; }
 check "kiosk --idle=abc" 2 "$B" kiosk --idle=abc
 has "kiosk --idle=abc" "$T/err" "--idle: 'abc' is not a number of seconds"
+# an option error names the option and says what it takes (never a lone '1')
 check "flag with a value" 2 "$B" run bresenham-line --trace=1
-has "flag with a value" "$T/err" "unexpected argument '1'"
+has "flag with a value" "$T/err" "bgilab: --trace takes no value (given as --trace=1)"
+check "kiosk --no-quit=1" 2 "$B" kiosk --no-quit=1
+has "kiosk --no-quit=1" "$T/err" "bgilab kiosk: --no-quit takes no value (given as --no-quit=1)"
+hasnt "kiosk --no-quit=1" "$T/err" "unexpected argument"
+check "kiosk --no-quit=" 2 "$B" kiosk --no-quit=
+has "kiosk --no-quit=" "$T/err" "bgilab kiosk: --no-quit takes no value (given as --no-quit=)"
+for o in idle:"a number of seconds (0..86400)" config:"a FILE" snapshot-dir:"a DIR"; do
+    check "kiosk --${o%%:*} at the end" 2 "$B" kiosk --"${o%%:*}"
+    has "kiosk --${o%%:*} at the end" "$T/err" "bgilab kiosk: --${o%%:*} takes ${o#*:}"
+done
+check "kiosk unknown option" 2 "$B" kiosk --nosuch
+has "kiosk unknown option" "$T/err" \
+    "bgilab kiosk: unknown option '--nosuch'; bgilab kiosk takes: --config FILE, --idle SECONDS, --no-quit, --snapshot-dir DIR"
+check "kiosk argument" 2 "$B" kiosk menu
+has "kiosk argument" "$T/err" "bgilab kiosk: unexpected argument 'menu'; bgilab kiosk takes: --config"
+check "list --x=1" 2 "$B" list --x=1
+has "list --x=1" "$T/err" "bgilab list: unknown option '--x'; bgilab list takes: nothing (or --help)"
+check "check --text=1" 2 "$B" check bresenham-line --text=1 prog.c
+has "check --text=1" "$T/err" "bgilab check: --text takes no value (given as --text=1)"
 
 # image-ops: --file alone means the file; with another --source it is a contradiction
 printf 'P6\n4 2\n255\n' >"$T/red.ppm"

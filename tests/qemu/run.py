@@ -741,19 +741,8 @@ def main():
                 step = words[1]
                 name = f"{cur_test}-{step}"
                 path = os.path.join(out, name + ".ppm")
-                ok, msg = False, "screendump never settled"
-                # The program presented before saying so; dump again a few
-                # times in case a device flushes late.
-                for _ in range(6):
-                    if vm.screendump(path):
-                        try:
-                            ok, msg = compare(expect_lab(step), path, lab_fmt)
-                        except (OSError, ValueError) as e:
-                            ok, msg = False, f"no memory rendering: {e}"
-                            break
-                        if ok:
-                            break
-                    time.sleep(0.5)
+                # The program presented before saying so; a device may flush late.
+                ok, msg = screen_until(vm, path, lambda size: expect_lab(step), lab_fmt, 15, pause=0.5)
                 result(ok, f"screen-{name}", msg)
                 if cur_test.startswith("noquit-") and step == "shapes":
                     # BGI_QUIT_CHORD=none: the chord does not end the program;
@@ -840,13 +829,8 @@ def main():
                     want = with_cursor(expect_lab("shapes"), shape, x, y,
                                        os.path.join(out, f"expect-{cur_test}-{n}.ppm"))
                     path = os.path.join(out, f"{cur_test}-{n}.ppm")
-                    ok, msg = False, "screendump never settled"
-                    for _ in range(8):
-                        time.sleep(0.5)
-                        if vm.screendump(path):
-                            ok, msg = compare(want, path, lab_fmt)
-                            if ok:
-                                break
+                    # the cursor is drawn once the program sees the move: until then the old place
+                    ok, msg = screen_until(vm, path, lambda size: want, lab_fmt, 15, pause=0.5)
                     result(ok, f"screen-{cur_test}-{n}", f"cursor at {x},{y}: {msg}")
                 mouse_at = (x, y)
                 vm.monitor("mouse_button 1")

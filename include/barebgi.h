@@ -34,6 +34,9 @@ typedef void (*bgi_log_func)(enum bgi_log_priority priority, const char *format,
 /* Replaces the handler (NULL restores the default: "barebgi: ..." lines on stderr,
  * errors and info only, debug with BGI_DEBUG=1). Misuse is logged with "BUG: ". */
 void bgi_set_log_handler(bgi_log_func handler);
+/* bgi_log_default - the default handler itself, for a handler of the
+ * program's that keeps some lines and passes the others on. */
+void bgi_log_default(enum bgi_log_priority priority, const char *format, va_list args);
 
 /* ---- snapshots and the memory backend ---- */
 /* bgi_snapshot - writes the visible page as PNG (path ends in .png) or binary PPM.

@@ -28,6 +28,12 @@ static void collect(enum bgi_log_priority priority, const char *format, va_list 
         return; /* where keys come from is no reason for a missing display */
     if (!strncmp(format, "no display:", 11))
         return; /* initgraph's BGI_SNAPSHOT hint: bgilab says what to do instead */
+    if (priority == BGI_LOG_INFO) {
+        /* a notice is no probe's reason, and must not vanish with them when
+         * a display opens (auto drew on fbdev because DRM refused BGI_MODE) */
+        bgi_log_default(priority, format, args);
+        return;
+    }
     size_t w = strlen(probe_log);
     if (w + 4 >= sizeof probe_log)
         return;

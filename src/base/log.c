@@ -61,6 +61,12 @@ static void default_handler(enum bgi_log_priority prio, const char *fmt, va_list
     fputc('\n', stderr);
 }
 
+__attribute__((visibility("default"))) void bgi_log_default(enum bgi_log_priority prio, const char *fmt,
+                                                             va_list ap)
+{
+    default_handler(prio, fmt, ap);
+}
+
 __attribute__((visibility("default"))) void bgi_set_log_handler(bgi_log_func handler)
 {
     log_handler = handler;

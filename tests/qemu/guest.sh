@@ -538,7 +538,15 @@ for t in $TESTS; do
             env BGI_MODE=1234x567 bgiprobe which
         which_test refused-format fbdev \
             "drm: /dev/dri/card0: BGI_DRM_FORMAT=RGB332: expected XRGB8888, RGB565 or XBGR8888; drawing with fbdev instead (" \
-            env BGI_DRM_FORMAT=RGB332 bgiprobe which ;;
+            env BGI_DRM_FORMAT=RGB332 bgiprobe which
+        # bgilab keeps the probes' reasons for its no-display help: the notice still shows
+        out=$(env BGI_MODE=1234x567 BGI_INPUT='\e' bgilab run bresenham-line 2>&1 >/dev/null)
+        st=$?
+        echo "$out" | sed 's/^/  | /'
+        check refused-bgilab-exit 0 $st
+        echo "$out" | grep -qF "BGI_MODE=1234x567: the display has no such mode" &&
+            echo "$out" | grep -qF "; drawing with fbdev instead (" &&
+            pass refused-bgilab || fail refused-bgilab "no notice" ;;
     fallback-nodrm)
         # fbdev opens: the failed drm probe is said only with BGI_DEBUG
         out=$(bgiprobe which 2>&1)

@@ -306,7 +306,9 @@ static int try_card(drm_out *o, const char *path, int w, int h, char *why, size_
             continue;
         if (c->connection == DRM_MODE_CONNECTED && c->count_modes > 0) {
             o->fd = fd;
-            if (!pick_mode(c, w, h, &o->mode, why, whylen)) {
+            char own[240];
+            if (!pick_mode(c, w, h, &o->mode, own, sizeof own)) {
+                snprintf(why, whylen, "%s: %s", path, own); /* which card, as for the format */
                 rc = -EINVAL;
             } else if (!(o->crtc_id = pick_crtc(fd, res, c))) {
                 snprintf(why, whylen, "%s: no CRTC for the connected display", path);

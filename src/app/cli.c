@@ -83,6 +83,22 @@ static const char *type_name(const struct lab_param *p)
     return "?";
 }
 
+/* What parameter p takes, as help and errors say it: "integer 0..639". */
+static void param_takes(const struct lab_param *p, char *buf, size_t len)
+{
+    char range[512];
+    if (p->type == LAB_CHOICE) {
+        snprintf(range, sizeof range, "%s", p->choices);
+        for (char *c = range; *c; c++)
+            if (*c == '|')
+                *c = ',';
+    } else if (p->type == LAB_FILE)
+        snprintf(range, sizeof range, "(a path)");
+    else
+        snprintf(range, sizeof range, "%g..%g", p->min, p->max);
+    snprintf(buf, len, "%s %s", type_name(p), range);
+}
+
 void module_help(const struct lab_module *m, FILE *f)
 {
     fprintf(f, "Experiment %s: %s  (bgilab run %s)\n\n", m->number, m->title, m->name);
@@ -95,18 +111,9 @@ void module_help(const struct lab_module *m, FILE *f)
         fputs("  none\n", f);
     for (int i = 0; i < m->nparams; i++) {
         const struct lab_param *p = &m->params[i];
-        char range[512];
-        if (p->type == LAB_CHOICE) {
-            snprintf(range, sizeof range, "%s", p->choices);
-            for (char *c = range; *c; c++)
-                if (*c == '|')
-                    *c = ',';
-        } else if (p->type == LAB_FILE)
-            snprintf(range, sizeof range, "(a path)");
-        else
-            snprintf(range, sizeof range, "%g..%g", p->min, p->max);
-        fprintf(f, "  --%-10s %s %s, default %s\n", p->name, type_name(p), range,
-                p->def[0] ? p->def : "none");
+        char takes[600];
+        param_takes(p, takes, sizeof takes);
+        fprintf(f, "  --%-10s %s, default %s\n", p->name, takes, p->def[0] ? p->def : "none");
         wrap(f, "               ", p->help);
     }
     const struct lab_qa *lists[2] = { m->pre, m->post };
@@ -192,7 +199,18 @@ int parse_params(struct lab_args *a, int argc, char **argv, int from,
         } else {
             snprintf(name, sizeof name, "%s", opt + 2);
             if (i + 1 >= argc) {
-                fprintf(stderr, "bgilab: %s needs a value\n", opt);
+                const struct lab_param *p = NULL;
+                for (int k = 0; k < a->module->nparams && !p; k++)
+                    if (!strcmp(a->module->params[k].name, name))
+                        p = &a->module->params[k];
+                char what[600];
+                if (!p) { /* says it has no such parameter, and which it has */
+                    lab_args_set(a, name, "", err, sizeof err);
+                    fprintf(stderr, "bgilab %s: %s\n", a->module->name, err);
+                } else {
+                    param_takes(p, what, sizeof what);
+                    fprintf(stderr, "bgilab %s: %s needs a value: %s\n", a->module->name, opt, what);
+                }
                 return -1;
             }
             value = argv[++i];
@@ -250,7 +268,8 @@ static int get_opts(int argc, char **argv, int from, struct run_opts *o)
             i++;
         } else if (!strcmp(argv[i], "--out") || !strcmp(argv[i], "--step")) {
             if (i + 1 >= argc) {
-                fprintf(stderr, "bgilab: %s needs a value\n", argv[i]);
+                fprintf(stderr, "bgilab: %s needs a value: %s\n", argv[i],
+                        !strcmp(argv[i], "--out") ? "FILE.png or FILE.ppm" : "a step number 0..1000000");
                 return -1;
             }
             if (!strcmp(argv[i], "--out"))

@@ -217,7 +217,7 @@ int cmd_report(int argc, char **argv)
         }
         if (!strcmp(argv[i], "--out")) {
             if (i + 1 >= argc) {
-                fprintf(stderr, "bgilab report: --out needs a value\n");
+                fprintf(stderr, "bgilab report: --out needs a value: RECORD.html or RECORD.md\n");
                 return EXIT_USAGE;
             }
             out = argv[++i];

@@ -40,6 +40,14 @@ has "kiosk unknown option" "$T/err" \
     "bgilab kiosk: unknown option '--nosuch'; bgilab kiosk takes: --config FILE, --idle SECONDS, --no-quit, --snapshot-dir DIR"
 check "kiosk argument" 2 "$B" kiosk menu
 has "kiosk argument" "$T/err" "bgilab kiosk: unexpected argument 'menu'; bgilab kiosk takes: --config"
+check "run --x1 at the end" 2 "$B" run bresenham-line --x1
+has "run --x1 at the end" "$T/err" "bgilab bresenham-line: --x1 needs a value: integer -10000..10000"
+check "run --nosuch at the end" 2 "$B" run bresenham-line --nosuch
+has "run --nosuch at the end" "$T/err" "bresenham-line has no parameter --nosuch (it has: --x1 --y1 --x2 --y2)"
+check "run --step at the end" 2 "$B" run bresenham-line --step
+has "run --step at the end" "$T/err" "bgilab: --step needs a value: a step number 0..1000000"
+check "report --out at the end" 2 "$B" report bresenham-line --out
+has "report --out at the end" "$T/err" "bgilab report: --out needs a value: RECORD.html or RECORD.md"
 check "list --x=1" 2 "$B" list --x=1
 has "list --x=1" "$T/err" "bgilab list: unknown option '--x'; bgilab list takes: nothing (or --help)"
 check "check --text=1" 2 "$B" check bresenham-line --text=1 prog.c

@@ -244,11 +244,14 @@ R32(small_emit2)(uint8_t *restrict out, size_t pitch, const VU *x, const int s,
     __m256i ix = R32(narrow)(x);
     if (!_mm256_testz_si256(ix, _mm256_set1_epi8((char)0xf0)))
         return false;
+    /* The indices' 4-cell pieces put in the order the unpacks want (cells
+     * 0-7 and 16-23 in the low half, 8-15 and 24-31 in the high one), so
+     * that both unpacks give pixels in order: one lane-crossing permute
+     * for the group instead of one after each unpack. */
+    ix = _mm256_permutevar8x32_epi32(ix, _mm256_setr_epi32(0, 4, 2, 6, 1, 5, 3, 7));
     __m256i lo = _mm256_shuffle_epi8(tab->p[0], ix), hi = _mm256_shuffle_epi8(tab->p[1], ix);
-    /* pixels of cells 0-3, 8-11 | 4-7, 12-15: the 64-bit quarters swapped */
-    R32(emit2)(out, pitch, (VU)_mm256_permute4x64_epi64(_mm256_unpacklo_epi8(lo, hi), 0xd8), s);
-    R32(emit2)(out + sizeof(VU) * (size_t)s, pitch,
-               (VU)_mm256_permute4x64_epi64(_mm256_unpackhi_epi8(lo, hi), 0xd8), s);
+    R32(emit2)(out, pitch, (VU)_mm256_unpacklo_epi8(lo, hi), s);
+    R32(emit2)(out + sizeof(VU) * (size_t)s, pitch, (VU)_mm256_unpackhi_epi8(lo, hi), s);
     return true;
 }
 #else

@@ -1,8 +1,9 @@
 /*
  * conio.c - conio.h. Keys come from the context's input queue; text goes to
  * the DOS text layer in graphics mode on a real display, else to Turbo C's
- * text screen on the terminal (textscreen.c: ANSI sequences only when
- * stdout is a terminal; in pipes and tests the text stays plain).
+ * text screen on the terminal (src/textlayer/ansi.c: ANSI sequences only
+ * when stdout is a terminal; in pipes and tests the text stays plain). Both
+ * are renderers of the text layer's one text screen model (screen.h).
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -13,7 +14,8 @@
 #include "conio.h"
 #include "graphics.h"
 #include "../bgi/internal.h"
-#include "textscreen.h"
+#include "../textlayer/ansi.h"
+#include "textmode.h"
 
 BGI_EXPORT int getche(void)
 {
@@ -30,7 +32,7 @@ BGI_EXPORT int getche(void)
 BGI_EXPORT int ungetch(int ch) { return bgi_ungetch(bgi_current(), ch); }
 
 /* In graphics mode on a real display the text goes to the DOS text layer,
- * else to Turbo C's text screen on the terminal (textscreen.c). stdout is
+ * else to Turbo C's text screen on the terminal (ansi.c). stdout is
  * flushed first, so what the program printf'd before lands before what a
  * conio call does. */
 static bgi_textlayer *layer(void)
@@ -190,12 +192,12 @@ BGI_EXPORT void gettextinfo(struct text_info *r)
     memset(r, 0, sizeof *r);
     bgi_ts_info(r);
     if (t) {
-        r->winleft = (unsigned char)(t->wl + 1);
-        r->wintop = (unsigned char)(t->wt + 1);
-        r->winright = (unsigned char)(t->wr + 1);
-        r->winbottom = (unsigned char)(t->wb + 1);
-        r->screenwidth = (unsigned char)(t->cols > 255 ? 255 : t->cols);
-        r->screenheight = (unsigned char)(t->rows > 255 ? 255 : t->rows);
+        r->winleft = (unsigned char)(t->s.wl + 1);
+        r->wintop = (unsigned char)(t->s.wt + 1);
+        r->winright = (unsigned char)(t->s.wr + 1);
+        r->winbottom = (unsigned char)(t->s.wb + 1);
+        r->screenwidth = (unsigned char)(t->s.cols > 255 ? 255 : t->s.cols);
+        r->screenheight = (unsigned char)(t->s.rows > 255 ? 255 : t->s.rows);
     }
     r->attribute = (unsigned char)bgi_ts_attr();
     r->normattr = 0x07;

@@ -11,46 +11,7 @@
 #define CW 8
 #define CH 8
 
-static uint16_t attr_of(const bgi_textlayer *t)
-{
-    return (uint16_t)((t->fg & 15) | (t->bg & 7) << 4 | (t->blink ? 0x80 : 0));
-}
-
-/* The cells of columns c0..c1, rows r0..r1 (screen cells) become blanks
- * of the current attribute, as a DOS clear or scroll leaves them. */
-static void cells_blank(bgi_textlayer *t, int c0, int r0, int c1, int r1)
-{
-    if (!t->cells)
-        return;
-    uint16_t blank = (uint16_t)(' ' | attr_of(t) << 8);
-    for (int r = r0; r <= r1 && r < t->rows; r++)
-        for (int c = c0; c <= c1 && c < t->cols; c++)
-            t->cells[(size_t)r * (size_t)t->cols + (size_t)c] = blank;
-}
-
-void bgi_textlayer_init(bgi_textlayer *t, const bgi_textlayer_host *host, int w, int h)
-{
-    uint16_t *cells = t->cells; /* a previous initgraph's, reused */
-    memset(t, 0, sizeof *t);
-    t->host = *host;
-    t->cols = w / CW > 0 ? w / CW : 1;
-    t->rows = h / CH > 0 ? h / CH : 1;
-    t->fg = 7; /* LIGHTGRAY on BLACK, as DOS started */
-    t->bg = 0;
-    t->wr = t->cols - 1;
-    t->wb = t->rows - 1;
-    t->cells = realloc(cells, (size_t)t->cols * (size_t)t->rows * sizeof *t->cells);
-    if (!t->cells)
-        free(cells);
-    cells_blank(t, 0, 0, t->cols - 1, t->rows - 1);
-}
-
-int bgi_textlayer_cell(const bgi_textlayer *t, int col, int row)
-{
-    if (!t->cells || col < 0 || row < 0 || col >= t->cols || row >= t->rows)
-        return -1;
-    return t->cells[(size_t)row * (size_t)t->cols + (size_t)col];
-}
+/* ---- the graphics page renderer of the model (screen.h) ---- */
 
 static bgi_canvas *page(bgi_textlayer *t) { return t->host.page ? t->host.page(t->host.ctx) : NULL; }
 
@@ -68,28 +29,43 @@ static void fill(bgi_canvas *c, int x0, int y0, int x1, int y1, bgi_cell v)
     bgi_canvas_damage(c, x0, y0, x1, y1);
 }
 
-static void glyph(bgi_textlayer *t, bgi_canvas *c, unsigned char ch)
+static bgi_cell fg_of(int attr) { return (bgi_cell)(attr & 15); }
+static bgi_cell bg_of(int attr) { return (bgi_cell)((attr >> 4) & 7); }
+
+static void draw_glyph(void *ctx, int col, int row, unsigned char ch, int attr)
 {
-    int px = t->x * CW, py = t->y * CH;
-    if (!bgi_canvas_fit(c, (bgi_cell)t->fg) || !bgi_canvas_fit(c, (bgi_cell)t->bg))
+    bgi_canvas *c = page(ctx);
+    int px = col * CW, py = row * CH;
+    bgi_cell fg = fg_of(attr), bg = bg_of(attr);
+    if (!c || !bgi_canvas_fit(c, fg) || !bgi_canvas_fit(c, bg))
         return;
     for (int r = 0; r < CH && py + r < c->h; r++) {
         uint8_t bits = bgi_font8x8[ch][r];
         for (int i = 0; i < CW && px + i < c->w; i++)
-            bgi_canvas_set(c, px + i, py + r, (bits & (0x80 >> i)) ? (bgi_cell)t->fg : (bgi_cell)t->bg);
+            bgi_canvas_set(c, px + i, py + r, (bits & (0x80 >> i)) ? fg : bg);
     }
     bgi_canvas_damage(c, px, py, px + CW - 1, py + CH - 1);
-    if (t->cells && t->x < t->cols && t->y < t->rows)
-        t->cells[(size_t)t->y * (size_t)t->cols + (size_t)t->x] = (uint16_t)(ch | attr_of(t) << 8);
+}
+
+static void draw_clear(void *ctx, int l, int t, int r, int b, int attr, bool eol)
+{
+    (void)eol;
+    bgi_canvas *c = page(ctx);
+    if (c)
+        fill(c, l * CW, t * CH, (r + 1) * CW - 1, (b + 1) * CH - 1, bg_of(attr));
 }
 
 static unsigned char *row(bgi_canvas *c, int y) { return bgi_canvas_row_bytes(c, y); }
 
-/* Moves the window's text rows from..to (cells) by one: up (dir 1, row
+/* The window's text rows from..to (cells) move by one: up (dir 1, row
  * `to` cleared) or down (dir -1, row `from` cleared). */
-static void shift_rows(bgi_textlayer *t, bgi_canvas *c, int from, int to, int dir)
+static void draw_shift(void *ctx, int from, int to, int dir, int attr)
 {
-    int x0 = t->wl * CW, x1 = (t->wr + 1) * CW - 1;
+    bgi_textlayer *t = ctx;
+    bgi_canvas *c = page(t);
+    if (!c)
+        return;
+    int x0 = t->s.wl * CW, x1 = (t->s.wr + 1) * CW - 1;
     if (x1 >= c->w)
         x1 = c->w - 1;
     int y0 = from * CH, y1 = (to + 1) * CH - 1;
@@ -97,166 +73,95 @@ static void shift_rows(bgi_textlayer *t, bgi_canvas *c, int from, int to, int di
         y1 = c->h - 1;
     if (x0 > x1 || y0 > y1)
         return;
-    if (t->cells) {
-        size_t w = (size_t)(t->wr - t->wl + 1) * sizeof *t->cells;
-        int last = to < t->rows ? to : t->rows - 1;
-        if (dir > 0) {
-            for (int r = from; r < last; r++)
-                memmove(&t->cells[(size_t)r * (size_t)t->cols + (size_t)t->wl],
-                        &t->cells[(size_t)(r + 1) * (size_t)t->cols + (size_t)t->wl], w);
-            cells_blank(t, t->wl, last, t->wr, last);
-        } else {
-            for (int r = last; r > from; r--)
-                memmove(&t->cells[(size_t)r * (size_t)t->cols + (size_t)t->wl],
-                        &t->cells[(size_t)(r - 1) * (size_t)t->cols + (size_t)t->wl], w);
-            cells_blank(t, t->wl, from, t->wr, from);
-        }
-    }
     size_t cs = bgi_canvas_cell_size(c), n = (size_t)(x1 - x0 + 1) * cs;
     if (dir > 0) {
         for (int y = y0; y + CH <= y1; y++)
             memmove(row(c, y) + (size_t)x0 * cs, row(c, y + CH) + (size_t)x0 * cs, n);
-        fill(c, x0, y1 - CH + 1 > y0 ? y1 - CH + 1 : y0, x1, y1, (bgi_cell)t->bg);
+        fill(c, x0, y1 - CH + 1 > y0 ? y1 - CH + 1 : y0, x1, y1, bg_of(attr));
     } else {
         for (int y = y1; y - CH >= y0; y--)
             memmove(row(c, y) + (size_t)x0 * cs, row(c, y - CH) + (size_t)x0 * cs, n);
-        fill(c, x0, y0, x1, y0 + CH - 1 < y1 ? y0 + CH - 1 : y1, (bgi_cell)t->bg);
+        fill(c, x0, y0, x1, y0 + CH - 1 < y1 ? y0 + CH - 1 : y1, bg_of(attr));
     }
     bgi_canvas_damage(c, x0, y0, x1, y1);
 }
 
-static void newline(bgi_textlayer *t, bgi_canvas *c)
+static const bgi_tscreen_ops page_ops = {
+    .put = draw_glyph, .clear = draw_clear, .shift = draw_shift,
+};
+
+void bgi_textlayer_init(bgi_textlayer *t, const bgi_textlayer_host *host, int w, int h)
 {
-    t->x = t->wl;
-    if (++t->y > t->wb) {
-        t->y = t->wb;
-        if (c)
-            shift_rows(t, c, t->wt, t->wb, 1);
-    }
+    bgi_tscreen s = {.cells = t->s.cells}; /* a previous initgraph's cells, reused */
+    memset(t, 0, sizeof *t);
+    t->host = *host;
+    t->s = s;
+    bgi_tscreen_init(&t->s, w / CW, h / CH, &page_ops, t);
 }
 
-/* A line feed: down one row, column kept; scrolls at the window's bottom. */
-static void linefeed(bgi_textlayer *t, bgi_canvas *c)
-{
-    int x = t->x;
-    newline(t, c);
-    t->x = x;
-}
+void bgi_textlayer_free(bgi_textlayer *t) { bgi_tscreen_free(&t->s); }
 
-/* crlf: stdio's \n (CR LF, as DOS's text-mode streams), else conio's (LF). */
-static void write_text(bgi_textlayer *t, const char *s, size_t n, bool crlf)
+int bgi_textlayer_cell(const bgi_textlayer *t, int col, int row) { return bgi_tscreen_cell(&t->s, col, row); }
+
+/* Something was drawn (when there is a page to draw to): present lazily. */
+static void drawn(bgi_textlayer *t)
 {
-    bgi_canvas *c = page(t);
-    for (size_t i = 0; i < n; i++) {
-        unsigned char ch = (unsigned char)s[i];
-        switch (ch) {
-        case '\n':
-            if (crlf)
-                newline(t, c);
-            else
-                linefeed(t, c);
-            continue;
-        case '\r': t->x = t->wl; continue;
-        case '\b': if (t->x > t->wl) t->x--; continue;
-        case '\a': continue;
-        case '\t':
-            do
-                write_text(t, " ", 1, crlf);
-            while ((t->x - t->wl) % 8 != 0 && t->x != t->wl);
-            continue;
-        }
-        if (c)
-            glyph(t, c, ch);
-        if (++t->x > t->wr)
-            newline(t, c);
-    }
-    if (c && n && t->host.drawn)
+    if (t->host.drawn && page(t))
         t->host.drawn(t->host.ctx);
 }
 
-void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n) { write_text(t, s, n, true); }
-void bgi_textlayer_cwrite(bgi_textlayer *t, const char *s, size_t n) { write_text(t, s, n, false); }
+void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n)
+{
+    bgi_tscreen_write(&t->s, s, n, BGI_TS_CRLF | BGI_TS_TABS);
+    if (n)
+        drawn(t);
+}
+
+/* conio's: \n is a line feed only, as Turbo C's cprintf */
+void bgi_textlayer_cwrite(bgi_textlayer *t, const char *s, size_t n)
+{
+    bgi_tscreen_write(&t->s, s, n, BGI_TS_TABS);
+    if (n)
+        drawn(t);
+}
 
 void bgi_textlayer_clrscr(bgi_textlayer *t)
 {
-    bgi_canvas *c = page(t);
-    if (c) {
-        cells_blank(t, t->wl, t->wt, t->wr, t->wb);
-        fill(c, t->wl * CW, t->wt * CH, (t->wr + 1) * CW - 1, (t->wb + 1) * CH - 1, (bgi_cell)t->bg);
-        if (t->host.drawn)
-            t->host.drawn(t->host.ctx);
-    }
-    t->x = t->wl;
-    t->y = t->wt;
+    bgi_tscreen_clrscr(&t->s);
+    drawn(t);
 }
 
 void bgi_textlayer_clreol(bgi_textlayer *t)
 {
-    bgi_canvas *c = page(t);
-    if (!c)
-        return;
-    cells_blank(t, t->x, t->y, t->wr, t->y);
-    fill(c, t->x * CW, t->y * CH, (t->wr + 1) * CW - 1, t->y * CH + CH - 1, (bgi_cell)t->bg);
-    if (t->host.drawn)
-        t->host.drawn(t->host.ctx);
+    bgi_tscreen_clreol(&t->s);
+    drawn(t);
 }
 
-void bgi_textlayer_gotoxy(bgi_textlayer *t, int x, int y)
-{
-    if (x < 1 || y < 1 || x > t->wr - t->wl + 1 || y > t->wb - t->wt + 1)
-        return; /* as Turbo C: a position outside the window is ignored */
-    t->x = t->wl + x - 1;
-    t->y = t->wt + y - 1;
-}
-
-int bgi_textlayer_wherex(const bgi_textlayer *t) { return t->x - t->wl + 1; }
-int bgi_textlayer_wherey(const bgi_textlayer *t) { return t->y - t->wt + 1; }
+void bgi_textlayer_gotoxy(bgi_textlayer *t, int x, int y) { bgi_tscreen_gotoxy(&t->s, x, y); }
+int bgi_textlayer_wherex(const bgi_textlayer *t) { return bgi_tscreen_wherex(&t->s); }
+int bgi_textlayer_wherey(const bgi_textlayer *t) { return bgi_tscreen_wherey(&t->s); }
 
 bool bgi_textlayer_window(bgi_textlayer *t, int left, int top, int right, int bottom)
 {
-    if (left < 1 || top < 1 || right > t->cols || bottom > t->rows || left > right || top > bottom)
-        return false;
-    t->wl = left - 1;
-    t->wt = top - 1;
-    t->wr = right - 1;
-    t->wb = bottom - 1;
-    t->x = t->wl;
-    t->y = t->wt;
-    return true;
+    return bgi_tscreen_window(&t->s, left, top, right, bottom);
 }
 
 void bgi_textlayer_delline(bgi_textlayer *t)
 {
-    bgi_canvas *c = page(t);
-    if (!c)
-        return;
-    shift_rows(t, c, t->y, t->wb, 1);
-    if (t->host.drawn)
-        t->host.drawn(t->host.ctx);
+    bgi_tscreen_delline(&t->s);
+    drawn(t);
 }
 
 void bgi_textlayer_insline(bgi_textlayer *t)
 {
-    bgi_canvas *c = page(t);
-    if (!c)
-        return;
-    shift_rows(t, c, t->y, t->wb, -1);
-    if (t->host.drawn)
-        t->host.drawn(t->host.ctx);
+    bgi_tscreen_insline(&t->s);
+    drawn(t);
 }
+
 /* BLINK (128) is kept in the cells' attributes; the pixels do not blink. */
-void bgi_textlayer_textcolor(bgi_textlayer *t, int color)
-{
-    t->fg = color & 0x0f;
-    t->blink = (color & 0x80) != 0;
-}
-void bgi_textlayer_textbackground(bgi_textlayer *t, int color) { t->bg = color & 0x07; }
-void bgi_textlayer_textattr(bgi_textlayer *t, int attr)
-{
-    t->fg = attr & 0x0f;
-    t->bg = (attr >> 4) & 0x07;
-    t->blink = (attr & 0x80) != 0;
-}
+void bgi_textlayer_textcolor(bgi_textlayer *t, int color) { bgi_tscreen_textcolor(&t->s, color); }
+void bgi_textlayer_textbackground(bgi_textlayer *t, int color) { bgi_tscreen_textbackground(&t->s, color); }
+void bgi_textlayer_textattr(bgi_textlayer *t, int attr) { bgi_tscreen_textattr(&t->s, attr); }
 
 int bgi_textlayer_putch(bgi_textlayer *t, int c)
 {

@@ -27,6 +27,7 @@
 #include <stdio.h>
 
 #include "../canvas/canvas.h"
+#include "screen.h"
 
 /* What the layer needs from the BGI layer. */
 typedef struct bgi_textlayer_host {
@@ -40,16 +41,10 @@ typedef struct bgi_textlayer_host {
 
 typedef struct bgi_textlayer {
     bgi_textlayer_host host;
-    int cols, rows; /* of the screen, in 8x8 cells */
-    int x, y;       /* cursor, 0-based screen cells */
-    int wl, wt, wr, wb; /* conio's window, 0-based screen cells, inclusive */
-    int fg, bg;     /* textcolor, textbackground */
-    bool blink;     /* BLINK asked: kept in the cells' attributes, not drawn blinking */
-    /* What each cell shows, as a DOS text screen holds it: the character in
-     * the low byte, the attribute (fg | bg << 4 | blink << 7) in the high
-     * byte; cols * rows of them (NULL when there was no memory: then only
-     * the pixels are kept). For tests and gettextinfo-like questions. */
-    uint16_t *cells;
+    /* The text screen (screen.h: cells, window, cursor, attribute), of
+     * the page's size in 8x8 cells; this layer is its graphics renderer.
+     * BLINK is kept in the cells' attributes, not drawn blinking. */
+    bgi_tscreen s;
     /* the line being typed for a stdin read, and what is left of the last one */
     char line[512];
     int len, pos;
@@ -57,7 +52,10 @@ typedef struct bgi_textlayer {
     FILE *saved_in, *saved_out, *in, *out;
 } bgi_textlayer;
 
+/* At initgraph: a blank screen of w / 8 x h / 8 cells (the cells of a
+ * previous init are reused). _free: the cells. */
 void bgi_textlayer_init(bgi_textlayer *t, const bgi_textlayer_host *host, int w, int h);
+void bgi_textlayer_free(bgi_textlayer *t);
 
 /* Writes bytes at the cursor: \n new line (as DOS's CR LF), \r column 1,
  * \b one left (not erasing), \t to the next multiple of 8, \a nothing;
@@ -69,7 +67,7 @@ void bgi_textlayer_write(bgi_textlayer *t, const char *s, size_t n);
  * into CR LF, unlike printf). */
 void bgi_textlayer_cwrite(bgi_textlayer *t, const char *s, size_t n);
 /* The cell at 0-based screen column col, row row: character | attribute
- * << 8 (see cells), or -1 outside the screen or without cells. */
+ * << 8 (bgi_tscreen's cells), or -1 outside the screen or without cells. */
 int bgi_textlayer_cell(const bgi_textlayer *t, int col, int row);
 
 /* The conio calls (bgi room's conio wrappers call these in graphics mode). */

@@ -160,7 +160,7 @@ int conio_memory(void)
             cells[r][2 * i] = (unsigned char)(v & 0xff);
             cells[r][2 * i + 1] = (unsigned char)((v >> 8) & 0xff);
         }
-    int x = g->textlayer.x, y = g->textlayer.y;
+    int x = g->textlayer.s.x, y = g->textlayer.s.y;
     closegraph(); /* stdout is the program's again (the layer had it) */
     for (int r = 0; r < ROWS; r++)
         hex_row("@@CELLS", r, cells[r]);

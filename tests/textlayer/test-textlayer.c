@@ -50,7 +50,7 @@ int main(void)
     bgi_textlayer_host host = {get_page, on_drawn, getkey, NULL};
     static bgi_textlayer t;
     bgi_textlayer_init(&t, &host, 640, 480);
-    CHECK(t.cols == 80 && t.rows == 60);
+    CHECK(t.s.cols == 80 && t.s.rows == 60);
 
     bgi_textlayer_write(&t, "Hi\n", 3);
     CHECK(shows(0, 0, 'H', 7, 0) && shows(1, 0, 'i', 7, 0));
@@ -140,7 +140,7 @@ int main(void)
     CHECK(bgi_textlayer_cell(&t, 80, 0) == -1 && bgi_textlayer_cell(&t, 0, -1) == -1);
     bgi_textlayer_putch(&t, '\n'); /* putch too */
     CHECK(bgi_textlayer_wherex(&t) == 1 && bgi_textlayer_wherey(&t) == 2);
-    free(t.cells);
+    bgi_textlayer_free(&t);
     bgi_canvas_free(&page);
     return 0;
 }

@@ -72,6 +72,11 @@ if [ -n "${BAREBGI_SANITIZE_CFLAGS:-}" ]; then
     set -- "$1"
 fi
 
+# The program's stdin is a file, not a pipe: a kbhit() loop on a pipe sees
+# its end only once the writer has exited, so how many frames it drew first
+# (and its picture) depended on the machine's timing (tc_moving_car differed
+# between two builds once under load); a file ends at the same place always.
+printf '%b' "$input" >stdin.txt
 # an empty BGI_INPUT is not the same as none (the text-mode getch looks)
 if [ -n "$keys" ]; then keyenv="BGI_INPUT=$keys"; else keyenv="BGI_INPUT_UNSET=1"; fi
 first_sum=
@@ -89,8 +94,8 @@ for v in "$@"; do
     fi
     status=0
     # shellcheck disable=SC2086 # the --env settings split on purpose
-    printf '%b' "$input" | env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$label.ppm" \
-        timeout 60 $wrap "./prog-$label" >"stdout-$label.txt" 2>"stderr-$label.txt" || status=$?
+    env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$label.ppm" \
+        timeout 60 $wrap "./prog-$label" <stdin.txt >"stdout-$label.txt" 2>"stderr-$label.txt" || status=$?
     # C89 leaves main's status undefined when it falls off the end, as the
     # Turbo C 2.0 programs' main() does: the gnu89 build exits with what the
     # last call left in the result register (0 on x86-64, 152 on arm64), so
@@ -113,8 +118,8 @@ for v in "$@"; do
         first_label=$label
         # to look at
         # shellcheck disable=SC2086
-        printf '%b' "$input" | env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$name.png" \
-            timeout 60 $wrap "./prog-$label" >/dev/null 2>&1 || true
+        env -u BGI_INPUT "$keyenv" $runenv BGI_BACKEND=memory BGI_SNAPSHOT="$work/$name.png" \
+            timeout 60 $wrap "./prog-$label" <stdin.txt >/dev/null 2>&1 || true
     elif [ "$sum" != "$first_sum" ]; then
         fail "the $label build draws another picture than the $first_label build ($sum, $first_sum)"
     fi

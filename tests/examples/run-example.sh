@@ -80,10 +80,13 @@ fi
 grep -v 'libasan\.so[.0-9]*: warning: the use of' compile.log >compile.warnings || true
 [ -s compile.warnings ] && { cat compile.warnings; fail "compiler warnings"; }
 
+# stdin from a file, not a pipe: a kbhit() loop sees a pipe's end only once
+# its writer has exited, so its picture would depend on the timing
+printf '%b' "$input" >stdin.txt
 run() {
     status=0
-    printf '%b' "$input" | env -u BGI_INPUT BGI_BACKEND=memory BGI_SNAPSHOT="$1" \
-        timeout 60 $wrap ./prog >"$2" 2>stderr.txt || status=$?
+    env -u BGI_INPUT BGI_BACKEND=memory BGI_SNAPSHOT="$1" \
+        timeout 60 $wrap ./prog <stdin.txt >"$2" 2>stderr.txt || status=$?
     [ "$want_exit" = - ] || [ "$status" = "$want_exit" ] || { cat stderr.txt; fail "exit status $status, expected $want_exit"; }
 }
 run "$work/out.ppm" stdout.txt

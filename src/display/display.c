@@ -64,6 +64,38 @@ static void say_refused(const bgi_display *d, char (*why)[256], const bool *refu
     }
 }
 
+/* BGI_MODE and BGI_DRM_FORMAT are the DRM backend's. When another backend
+ * draws and DRM did not refuse them (say_refused has said that), they are
+ * not used at all, and a user who set one would see it do nothing: said as
+ * a notice, with why DRM is not drawing (drm_why: its reason for failing,
+ * or NULL when BGI_BACKEND chose another backend). */
+static void say_unused_drm_settings(const bgi_display *d, const char *drm_why)
+{
+    static const char *const vars[] = { "BGI_MODE", "BGI_DRM_FORMAT" };
+    if (strcmp(d->ops->name, "drm") == 0)
+        return;
+    for (size_t k = 0; k < sizeof vars / sizeof vars[0]; k++) {
+        const char *v = getenv(vars[k]);
+        if (!v || !*v)
+            continue;
+        if (drm_why)
+            bgi_log_info("%s=%.40s is not used: it is for the DRM backend, which did not open (%s); "
+                         "%s draws", vars[k], v, drm_why, d->ops->name);
+        else
+            bgi_log_info("%s=%.40s is not used: it is for the DRM backend, and BGI_BACKEND chose %s",
+                         vars[k], v, d->ops->name);
+    }
+}
+
+/* The reason DRM gave for not opening, unless it refused a setting. */
+static const char *drm_failure(char (*why)[256], const bool *refused, int nwhy)
+{
+    for (int k = 0; k < nwhy; k++)
+        if (strncmp(why[k], "drm: ", 5) == 0)
+            return refused[k] ? NULL : why[k] + 5;
+    return "not built in";
+}
+
 /*
  * auto: each backend in turn. A failed probe is only a debug message at
  * once (an fbdev-only machine must not print "no DRM device" on every run);
@@ -90,6 +122,9 @@ int bgi_display_open_auto(bgi_display *d, const bgi_backend_ops *const *list, in
         if (rc == 0) {
             if (ops != &bgi_backend_memory)
                 say_refused(d, why, refused, nwhy);
+            const char *drm_why = drm_failure(why, refused, nwhy);
+            if (drm_why)
+                say_unused_drm_settings(d, drm_why);
             return 0;
         }
         if (rc == -EBUSY) {
@@ -120,6 +155,8 @@ int bgi_display_open(bgi_display *d, const char *name, int w, int h)
             int rc = try_open(d, bgi_backends[i], w, h, false, why, sizeof why, &refused);
             if (rc)
                 bgi_log_error("%s", why);
+            else
+                say_unused_drm_settings(d, NULL);
             return rc;
         }
     memset(d, 0, sizeof *d);

@@ -116,6 +116,42 @@ static void check_refused_notice(void)
     bgi_set_log_handler(capture);
 }
 
+/* BGI_MODE or BGI_DRM_FORMAT set while another backend draws: said unless
+ * DRM refused it (which says so already) */
+static void check_unused_notice(void)
+{
+    bgi_display d;
+    bgi_set_log_handler(capture_prio);
+    setenv("BGI_MODE", "800x600", 1);
+
+    plog[0] = 0;
+    const bgi_backend_ops *const l2[] = { &missing, &opening, &bgi_backend_memory, NULL };
+    CHECK(bgi_display_open_auto(&d, l2, 640, 480) == 0 && d.ops == &opening, "fbdev after no drm");
+    CHECK(strcmp(plog, "D drm: /dev/dri/card*: no DRM device (trying the next backend)\n"
+                       "I BGI_MODE=800x600 is not used: it is for the DRM backend, which did not open "
+                       "(/dev/dri/card*: no DRM device); fbdev draws\n") == 0,
+          "BGI_MODE not used, said: %s", plog);
+
+    plog[0] = 0;
+    const bgi_backend_ops *const l1[] = { &refusing, &opening, &bgi_backend_memory, NULL };
+    CHECK(bgi_display_open_auto(&d, l1, 640, 480) == 0 && d.ops == &opening, "fbdev after a refusal");
+    CHECK(!strstr(plog, "is not used") && strstr(plog, "drawing with fbdev instead"),
+          "a refused BGI_MODE is said once, as refused: %s", plog);
+    unsetenv("BGI_MODE");
+
+    setenv("BGI_DRM_FORMAT", "RGB565", 1);
+    plog[0] = 0;
+    CHECK(bgi_display_open(&d, "memory", 640, 480) == 0, "memory by name");
+    CHECK(strcmp(plog, "I BGI_DRM_FORMAT=RGB565 is not used: it is for the DRM backend, and "
+                       "BGI_BACKEND chose memory\n") == 0, "BGI_DRM_FORMAT not used, said: %s", plog);
+    bgi_display_close(&d);
+    unsetenv("BGI_DRM_FORMAT");
+    plog[0] = 0;
+    CHECK(bgi_display_open(&d, "memory", 640, 480) == 0 && plog[0] == 0, "neither set: silent: %s", plog);
+    bgi_display_close(&d);
+    bgi_set_log_handler(capture);
+}
+
 int main(void)
 {
     bgi_display d;
@@ -193,5 +229,6 @@ int main(void)
 #endif
     CHECK(bgi_backends[i] == &bgi_backend_memory && bgi_backends[i + 1] == NULL, "memory last");
     check_refused_notice();
+    check_unused_notice();
     return check_result("test-open");
 }

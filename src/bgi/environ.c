@@ -65,11 +65,22 @@ static void refuse(const char *what, int err)
         code = err;
 }
 
+/* said once a run: text mode's getch after a failed initgraph finds the
+ * same script wrong again, and only what that means for it is new */
+static bool script_said;
+
 static void check_script(void)
 {
     char why[512];
-    if (bgi_input_check_script_env(why, sizeof why) != 0)
-        refuse(why, grIOerror);
+    if (bgi_input_check_script_env(why, sizeof why) == 0)
+        return;
+    if (script_said) {
+        if (!bad++)
+            code = grIOerror;
+        return;
+    }
+    script_said = true;
+    refuse(why, grIOerror);
 }
 
 static void check_size(void)

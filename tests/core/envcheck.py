@@ -102,6 +102,13 @@ expect("BGI_SIZE and BGI_INPUT wrong", {"BGI_SIZE": "1x1", "BGI_INPUT": "{x}"}, 
 # a program that ignores graphresult: nothing drawn, getch gives Esc (stdin ended), still status 2
 so, _ = expect("BGI_SIZE wrong, graphresult ignored", {"BGI_SIZE": "1x1"}, 2, out="getch 27\n",
                err=["refused", "exit status will be 2"], args=["ignore"])
+# initgraph and then text mode's getch both find a malformed script: said once,
+# then what it means for getch
+_, se = expect("BGI_INPUT wrong, graphresult ignored", {"BGI_INPUT": "{up"}, 2, out="getch 27\n",
+               err=["grIOerror (-12)", "no keys are read"], args=["ignore"])
+if se.count("has no closing }") != 1:
+    fail(f"BGI_INPUT wrong, graphresult ignored: the script's fault said {se.count('has no closing }')} "
+         f"times, not once: {se!r}")
 
 # ---- BGI_SNAPSHOT: .png or .ppm, and a lost snapshot is a failed run ----
 for v in ("x.jpg", "noext", "shot.png.bak", tmp):

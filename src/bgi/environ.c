@@ -58,9 +58,11 @@ void bgi_snapshot_lost(const char *path, int err)
 static int bad;  /* problems found by this check */
 static int code; /* graphresult() for the first of them */
 
+/* what: the message, or NULL when it was said already */
 static void refuse(const char *what, int err)
 {
-    bgi_log_error("%s", what);
+    if (what)
+        bgi_log_error("%s", what);
     if (!bad++)
         code = err;
 }
@@ -74,13 +76,8 @@ static void check_script(void)
     char why[512];
     if (bgi_input_check_script_env(why, sizeof why) == 0)
         return;
-    if (script_said) {
-        if (!bad++)
-            code = grIOerror;
-        return;
-    }
+    refuse(script_said ? NULL : why, grIOerror);
     script_said = true;
-    refuse(why, grIOerror);
 }
 
 static void check_size(void)

@@ -166,16 +166,28 @@ R32_DEFINE_CHUNK4(swap_rb)
 static inline __attribute__((always_inline)) VU R32(madd565)(const VU *c, int32_t bw,
                                                             int32_t ww)
 {
-    const __m256i keep = _mm256_set1_epi32(0x00f8fcf8);
     const __m256i b8 = _mm256_set1_epi32(bw), w16 = _mm256_set1_epi32(ww);
     __m256i x[2];
     for (int h = 0; h < 2; h++) {
-        __m256i v = (__m256i)c[h];
-        v = _mm256_maddubs_epi16(_mm256_and_si256(v, keep), b8);
+        __m256i v = _mm256_maddubs_epi16((__m256i)c[h], b8); /* c masked by R32(keep_565) */
         x[h] = _mm256_srli_epi32(_mm256_madd_epi16(v, w16), 3);
     }
     return (VU)_mm256_permute4x64_epi64(_mm256_packus_epi32(x[0], x[1]), 0xd8);
 }
+/*
+ * The kept bits and the flag, masked as the true-colour loop loads the
+ * cells: the mask is then the only use of each loaded vector, so the load
+ * is folded into it (one instruction instead of two), and the group's test
+ * reads the flag from the masked vectors; the byte weights of the flag's
+ * byte are 0. 10-15% of the band's time to RGB565 at scale 1, where the
+ * loop is bound by the instructions it issues.
+ */
+static inline __attribute__((always_inline)) VU R32(keep_565)(VU x)
+{
+    return x & (0x00f8fcf8u | BAREBGI_RGB_FLAG);
+}
+#define R32_KEEP_pack_565 R32(keep_565)
+#define R32_KEEP_pack_bgr565 R32(keep_565)
 static inline __attribute__((always_inline)) VU R32(chunk2_pack_565)(const VU *c)
 {
     return R32(madd565)(c, 0x00014001, 0x08000001); /* B*1 + G*64, R*1; then *1, *2048 */
@@ -187,7 +199,14 @@ static inline __attribute__((always_inline)) VU R32(chunk2_pack_bgr565)(const VU
 #else
 R32_DEFINE_CHUNK2(pack_565)
 R32_DEFINE_CHUNK2(pack_bgr565)
+#define R32_KEEP_pack_565 R32(keep_all)
+#define R32_KEEP_pack_bgr565 R32(keep_all)
 #endif
+/* What the true-colour loop keeps of the cells it loads: all of them but
+ * where a pack says otherwise (R32_KEEP_<pack>). */
+static inline __attribute__((always_inline)) VU R32(keep_all)(VU x) { return x; }
+#define R32_KEEP_pack_id R32(keep_all)
+#define R32_KEEP_swap_rb R32(keep_all)
 
 /*
  * Indices below 16, a group of GN cells x (in registers) looked up and
@@ -333,6 +352,10 @@ R32_SMALL_EMIT(small_emit2, 2)
     /* one load a vector, unrolled: as a loop, GCC made it a memcpy into the \
      * stack, and the group went by memory */                                \
     _Pragma("GCC unroll 8") for (int k = 0; k < GN / NV; k++) x[k] = R32(load)((c) + k * NV)
+/* The same, each vector through KEEP (which keeps the flag). */
+#define R32_LOAD_GROUP_KEPT(x, c, KEEP)                                                      \
+    VU x[GN / NV];                                                                           \
+    _Pragma("GCC unroll 8") for (int k = 0; k < GN / NV; k++) x[k] = KEEP(R32(load)((c) + k * NV))
 #define R32_ALL_RGB(x)                                                                       \
     __extension__({                                                                          \
         VU all_ = x[0];                                                                      \
@@ -353,7 +376,7 @@ R32_SMALL_EMIT(small_emit2, 2)
         int i = 0;                                                                           \
         while (i + GN <= n) {                                                                \
             for (; i + GN <= n; i += GN, out += step) { /* true colours */                   \
-                R32_LOAD_GROUP(x, in + i);                                                   \
+                R32_LOAD_GROUP_KEPT(x, in + i, R32_KEEP_##PACK);                             \
                 if (!R32_ALL_RGB(x))                                                         \
                     break;                                                                   \
                 _Pragma("GCC unroll 8") for (int j = 0; j < GN / (L); j++)                    \
@@ -422,4 +445,9 @@ static const row32_set R32(row32_set) = {
 #undef R32_ALL
 #undef R32_NONE
 #undef R32_LOAD_GROUP
+#undef R32_LOAD_GROUP_KEPT
+#undef R32_KEEP_pack_565
+#undef R32_KEEP_pack_bgr565
+#undef R32_KEEP_pack_id
+#undef R32_KEEP_swap_rb
 #undef R32_ALL_RGB

@@ -362,7 +362,51 @@ R32_SMALL_EMIT(small_emit2, 2)
         _Pragma("GCC unroll 8") for (int k = 1; k < GN / NV; k++) all_ &= x[k];              \
         R32_ALL(all_, BAREBGI_RGB_FLAG);                                                     \
     })
+/*
+ * A mixed group (the edges of a COLOR() bar on a 16-colour page: true
+ * colours and indices side by side) in vectors too, when its indices are
+ * all below 16: both conversions of the whole group, made at scale 1 into
+ * two small buffers by the code of the other two kinds (the true colours'
+ * cells zeroed for the lookup), chosen pixel by pixel by the flag and
+ * emitted at scale s. Cell by cell, these groups were 15% of the time of
+ * such a page at scale 1. False, with nothing written, when an index is 16
+ * or above (256-colour modes): the caller goes cell by cell then.
+ */
+#define R32_DEFINE_MIXED(NAME, T, PACK, CHUNK, EMIT, L)                                      \
+    static inline __attribute__((always_inline)) bool R32(NAME##_mixed)(                   \
+        uint8_t *restrict out, size_t pitch, const uint32_t *c, const int s,                 \
+        const R32(ptab) *tab)                                                                \
+    {                                                                                        \
+        enum { NK = GN / NV, NP = GN / (L) }; /* vectors of cells, of pixels */              \
+        VU x[NK], ix[NK], f[NK];                                                             \
+        _Pragma("GCC unroll 8") for (int k = 0; k < NK; k++) {                               \
+            x[k] = R32(load)(c + k * NV);                                                    \
+            f[k] = (VU)((x[k] & BAREBGI_RGB_FLAG) != 0); /* all ones where true colour */    \
+            ix[k] = x[k] & ~f[k];                                                            \
+            x[k] = R32_KEEP_##PACK(x[k]);                                                    \
+        }                                                                                    \
+        VU lut[NP], pk[NP];                                                                  \
+        if (!R32(small_##EMIT)((uint8_t *)lut, 0, ix, 1, tab))                               \
+            return false;                                                                    \
+        _Pragma("GCC unroll 8") for (int j = 0; j < NP; j++) {                               \
+            R32(EMIT)((uint8_t *)&pk[j], 0, R32(CHUNK##_##PACK)(x + j * ((L) / NV)), 1);     \
+            VU m = R32(pixel_mask_##EMIT)(f + j * ((L) / NV));                               \
+            R32(EMIT)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch,                       \
+                      (pk[j] & m) | (lut[j] & ~m), s);                                       \
+        }                                                                                    \
+        return true;                                                                         \
+    }
+/* The flags of the cells of one vector of pixels, at the pixels' width. */
+static inline __attribute__((always_inline)) VU R32(pixel_mask_emit4)(const VU *f)
+{
+    return f[0];
+}
+static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *f)
+{
+    return (VU)__builtin_shufflevector((VH)f[0], (VH)f[1], R32_EVEN(R32_LANES2));
+}
 #define R32_DEFINE_ROW(NAME, T, PACK, CHUNK, EMIT, L)                                        \
+    R32_DEFINE_MIXED(NAME, T, PACK, CHUNK, EMIT, L)                                          \
     static inline __attribute__((always_inline)) void R32(NAME##_s)(                       \
         uint8_t *restrict row_out, size_t pitch, const uint32_t *restrict row_in,            \
         size_t stride, int n, int rows, const int s, const uint32_t *restrict dlut,          \
@@ -396,7 +440,12 @@ R32_SMALL_EMIT(small_emit2, 2)
                 if (R32_ALL_RGB(x))                                                          \
                     continue; /* small ones, then true colours: round again */               \
             }                                                                                \
-            T v[GN]; /* mixed */                                                             \
+            if (R32(NAME##_mixed)(out, pitch, c, s, &tab)) {                                 \
+                i += GN;                                                                     \
+                out += step;                                                                 \
+                continue;                                                                    \
+            }                                                                                \
+            T v[GN]; /* indices of 16 and above among them: cell by cell */                  \
             for (int k = 0; k < GN; k++)                                                     \
                 v[k] = (T)CELL32(c[k], PACK);                                                \
             for (size_t j = 0; j < sizeof v / 16; j++) {                                     \

@@ -100,11 +100,15 @@ static bgi_input text_input;
 static bool text_input_open;
 /* BGI_INPUT was malformed when text mode first looked for keys: no source
  * is read (the program would run on the terminal's or stdin's keys instead
- * of the script's), so the input has ended at once; kbhit's Esc alternates
- * (refused_esc) so that both `while (!kbhit())` and `while (kbhit())
- * getch();` end. */
+ * of the script's), so the input has ended at once. */
 static bool script_refused;
-static bool refused_esc;
+/* Text mode's input has ended (the script and stdin that is not a
+ * terminal both read, or the script refused): kbhit's Esc alternates
+ * (text_esc) so that both `while (!kbhit())` and `while (kbhit()) getch();`
+ * end, and each Esc getch gives counts BGI_IDLE_ESC_MS of idleness, so
+ * that a loop waiting for another key ends too (bgi_idle), as in graphics
+ * mode. Before, text mode's kbhit said 0 for ever: a hung CI job. */
+static bool text_esc;
 
 /* Keys come from the terminal itself in text mode: before initgraph, and
  * after restorecrtmode when stdin is a VT, where its keyboard is on again
@@ -219,9 +223,9 @@ BGI_EXPORT int bgi_getch(struct bgi *g)
     int c = next_key(g, in);
     if (c >= 0)
         return c;
-    /* Nothing can ever come: Esc, after the documented virtual wait. */
-    if (g->opened)
-        bgi_idle(g, BGI_IDLE_ESC_MS);
+    /* Nothing can ever come: Esc, after the documented virtual wait (in
+     * text mode too, where the wait only counts towards the end). */
+    bgi_idle(g, BGI_IDLE_ESC_MS);
     return 27;
 }
 
@@ -239,9 +243,9 @@ BGI_EXPORT int bgi_kbhit(struct bgi *g)
     bgi_input *in = input_of(g);
     if (!bgi_keyq_empty(&in->q) || bgi_input_poll(in, 0))
         return 1;
-    if (in == &text_input && script_refused) {
-        refused_esc = !refused_esc;
-        return refused_esc; /* the Esc getch then gives */
+    if (in == &text_input && (script_refused || bgi_input_exhausted(in))) {
+        text_esc = !text_esc;
+        return text_esc; /* the Esc getch then gives */
     }
     if (!bgi_input_exhausted(in) || !g->opened || g->realtime)
         return 0;

@@ -30,8 +30,8 @@ static uint64_t mono_ms(void) { return mono_us() / 1000u; }
  * error code it would look at. */
 static void end_unattended(struct bgi *g, const char *why, unsigned secs)
 {
-    bgi_log_info("memory backend: %s %u s (virtual); ending the program (unattended programs "
-                 "always finish)", why, secs);
+    bgi_log_info("%s: %s %u s (virtual); ending the program (unattended programs always finish)",
+                 g->opened ? "memory backend" : "text mode, the input has ended", why, secs);
     bgi_closegraph(g);
     exit(0);
 }

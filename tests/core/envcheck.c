@@ -4,7 +4,8 @@
  * as argv[1] says (printing each as "key N"), draws a line, and ends with
  * closegraph. argv[1] "wait": loops on delay(10) until a signal ends it;
  * "spin": loops without calling the library at all; "text": no initgraph,
- * a kbhit() wait, getch() and a kbhit() flush in text mode; "ignore":
+ * a kbhit() wait, getch() and a kbhit() flush in text mode; "textwait":
+ * text mode waiting on after its input ran out; "ignore":
  * initgraph's result not looked at, as many lab programs do.
  */
 #include <graphics.h>
@@ -14,6 +15,22 @@
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "textwait") == 0) {
+        /* a second wait after the script ran out, then a loop that only
+         * 'q' would end: both must end (Esc; then the idle rule) */
+        while (!kbhit())
+            ;
+        printf("key %d\n", getch());
+        while (!kbhit())
+            ;
+        printf("then %d\n", getch());
+        fflush(stdout);
+        for (;;)
+            if (kbhit() && getch() == 'q')
+                break;
+        printf("q came\n");
+        return 4;
+    }
     if (argc > 1 && strcmp(argv[1], "text") == 0) {
         while (!kbhit())
             ;

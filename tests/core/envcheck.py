@@ -4,7 +4,8 @@ environment is slightly wrong: a malformed BGI_INPUT, BGI_SIZE or
 BGI_SNAPSHOT is said (what, where, why), initgraph fails with Borland's
 code (the program's own "initgraph: <grapherrormsg>" and exit(1)), and the
 exit status becomes 2 even when the program ignores graphresult; in text
-mode a malformed BGI_INPUT reads no keys (Esc, kbhit loops end); a snapshot
+mode a malformed BGI_INPUT reads no keys (Esc, kbhit loops end), and a
+text-mode program waiting on after its input ran out ends; a snapshot
 that cannot be written makes the exit status 3; a signal on the memory
 backend still writes the snapshot and says so."""
 import os
@@ -69,6 +70,13 @@ for script, why in bad_scripts.items():
     expect(f"BGI_INPUT={script!r} text mode", {"BGI_INPUT": script}, 2, out="key 27\nflushed\n",
            err=[why, "no keys are read", "exit status will be 2"], args=["text"], stdin=b"x")
 expect("BGI_INPUT good, text mode", {"BGI_INPUT": "ab"}, 0, out="key 97\nflushed\n", args=["text"])
+# text mode after its input ran out (the script, and stdin that is not a
+# terminal): a kbhit wait gets Esc, and a loop that waits for a key that
+# never comes ends as in graphics mode (exit 0, said), not for ever
+for name, env, stdin in (("script", {"BGI_INPUT": "a"}, b""), ("stdin", {}, b"a")):
+    expect(f"text mode, {name} ran out, waits on", env, 0, out="key 97\nthen 27\n",
+           err=["text mode, the input has ended: no input came, waiting for it 300 s (virtual)"],
+           args=["textwait"], stdin=stdin)
 # well-formed: the keys arrive, in order, with the new names
 expect("BGI_INPUT good", {"BGI_INPUT": "a{bs}{enter}{f11}"}, 0,
        out="ran 640x480\nkey 97\nkey 8\nkey 13\nkey 0\nkey 133\n", args=["5"])

@@ -60,6 +60,12 @@ int bgi_input_script(const char *script);
  * graphics mode. A menu that ignores Esc (bgilab kiosk --no-quit) ends on
  * it all the same: nobody could ever leave it otherwise. */
 int bgi_input_ended(void);
+/* bgi_settings_refused - 1 when a BGI_ setting of this run was malformed and
+ * refused (said on stderr; initgraph failed with graphresult()'s code, and
+ * the exit status will be 2), else 0. For a program that would otherwise
+ * try something else after the failed initgraph: nothing else can work
+ * with the same settings. */
+int bgi_settings_refused(void);
 /* bgi_visual_rgb - the visible page as 0x00RRGGBB, w*h values, row-major, into
  * out (at least w*h entries). Returns 0 or -ENODEV. For tests and snapshots. */
 int bgi_visual_rgb(unsigned *out, int *w, int *h);

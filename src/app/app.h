@@ -5,7 +5,7 @@
 #include "lab.h"
 
 /* Exit statuses: 0 done, 1 something failed at run time, 2 bad usage. */
-enum { EXIT_USAGE = 2 };
+enum { EXIT_USAGE = 2, EXIT_ENV = 2 /* a BGI_ setting refused: the library's status too */ };
 
 /* cli.c */
 /* argv with every "--name=value" split in two (args.c); *argc updated. */

@@ -31,6 +31,10 @@ static int default_action(void)
             return rc;
         }
         closegraph(); /* BGI_BACKEND=memory: the gallery, as asked */
+    } else if (bgi_settings_refused()) {
+        /* the gallery would fail on the same setting */
+        fprintf(stderr, "bgilab: nothing is drawn: correct or unset the setting above\n");
+        return EXIT_ENV;
     }
     printf("bgilab: no display to run the kiosk on; rendering the gallery into ./bgilab-gallery/\n");
     return gallery("bgilab-gallery");

@@ -46,6 +46,8 @@ static void set_final_status(int code)
         final_code = code;
 }
 
+BGI_EXPORT int bgi_settings_refused(void) { return final_code == BGI_EXIT_ENV_REFUSED; }
+
 void bgi_snapshot_lost(const char *path, int err)
 {
     bgi_log_error("snapshot %s could not be written: %s; the program's exit status will be %d",

@@ -192,6 +192,13 @@ hasnt "no command, no display" "$T/err" "BGI_SNAPSHOT"
 has "no command, no display" "$T/out" "rendering the gallery into ./bgilab-gallery/"
 [ -s "$T/bgilab-gallery/bresenham-line.png" ] || { echo "FAIL: no command: no gallery"; fail=1; }
 has "kiosk, no display" "$T/err" "bgilab kiosk: no display to show it on:"
+# a malformed setting: said once, and no gallery claimed (it would fail on it too)
+mkdir "$T/badsize"
+check "no command, BGI_SIZE wrong" 2 nodisplay env -C "$T/badsize" BGI_SIZE=abc "$B"
+lines "no command, BGI_SIZE wrong" "$T/err" 'BGI_SIZE="abc" refused: the width is not a decimal number' 1
+has "no command, BGI_SIZE wrong" "$T/err" "bgilab: nothing is drawn: correct or unset the setting above"
+hasnt "no command, BGI_SIZE wrong" "$T/out" "rendering the gallery"
+[ -e "$T/badsize/bgilab-gallery" ] && { echo "FAIL: BGI_SIZE wrong: a gallery directory"; fail=1; }
 check "compare, no display" 1 nodisplay "$B" compare dda-line
 has "compare, no display" "$T/err" "bgilab compare dda-line bresenham-line --out FILE.png"
 check "kiosk on memory" 1 "$B" kiosk

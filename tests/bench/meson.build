@@ -15,3 +15,11 @@ if chafa_dep.found()
   run_target('bench-term', command : [bench_term])
   test('bench-term-smoke', bench_term, args : ['0.01'], suite : 'bench', timeout : 120)
 endif
+# The AVX2 loop of true colours to RGB565 alone, with the variants tried
+# instead of it (x86-64 only; it says so and measures nothing without AVX2).
+if host_machine.cpu_family() == 'x86_64'
+  bench_pack565 = executable('bench-pack565', 'bench-pack565.c',
+    include_directories : [public_inc],
+    override_options : ['buildtype=release'])
+  test('bench-pack565-smoke', bench_pack565, args : ['4', '1'], suite : 'bench')
+endif

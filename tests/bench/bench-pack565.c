@@ -211,7 +211,7 @@ int main(int argc, char **argv)
     size_t n = (size_t)rows * W;
     const char *off = getenv("PACK565_CELL_OFFSET"); /* bytes past a page, a multiple of 64 */
     size_t cell_off = off ? (size_t)atoi(off) % 4096 / 64 * 64 : 0;
-    uint8_t *cell_block = aligned_alloc(4096, n * 4 + 4096);
+    uint8_t *cell_block = aligned_alloc(4096, (n * 4 + 4096 + 4095) & ~(size_t)4095);
     uint32_t *c = (uint32_t *)(cell_block + cell_off);
     dst = aligned_alloc(4096, (n * 2 + 4095) & ~(size_t)4095);
     uint8_t *src_block = malloc(n * 2 + 4096); /* half a page off dst, as bench.c */

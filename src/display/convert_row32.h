@@ -14,9 +14,10 @@
  * true colours (a WinBGIm picture), then the OR all indices below 16 (the
  * rest of a 16-colour page that holds one COLOR()), so that a row of one
  * kind takes the same, predicted, branch every group. True colours are
- * packed in vectors; small indices are looked up in registers (vpermd on
- * AVX2, byte shuffles in the planes of the first 16 device colours
- * elsewhere); anything else goes cell by cell. Every vector of device
+ * packed in vectors; small indices are looked up in registers (byte
+ * shuffles in the planes of the first 16 device colours); a group of both
+ * is converted both ways and chosen by the flag; a group holding an index
+ * of 16 or above goes cell by cell. Every vector of device
  * pixels is then repeated across by constant shuffles (scales 2, 3) and
  * stored once in each of the scale rows: no row buffer, no second pass.
  * Before, the row was AND-ed and OR-ed whole first, a pass over the cells
@@ -337,7 +338,7 @@ R32_SMALL_EMIT(small_emit2, 2)
 /*
  * The row loop. Each group of GN cells is loaded once into registers and
  * told by kind: all true colours (the AND of its vectors has the flag), all
- * indices below 16, else mixed (cell by cell). Each kind has a loop of its
+ * indices below 16, else mixed (R32_DEFINE_MIXED). Each kind has a loop of its
  * own that runs while the groups stay of that kind, so that a row of one
  * kind goes round one tight loop: one predicted branch a group besides the
  * loop's own, and its constants in registers. One loop with all kinds

@@ -98,16 +98,13 @@ static int tty_getch(void)
 
 static bgi_input text_input;
 static bool text_input_open;
-/* BGI_INPUT was malformed when text mode first looked for keys: no source
- * is read (the program would run on the terminal's or stdin's keys instead
- * of the script's), so the input has ended at once. */
-static bool script_refused;
 /* Text mode's input has ended (the script and stdin that is not a
- * terminal both read, or the script refused): kbhit's Esc alternates
- * (text_esc) so that both `while (!kbhit())` and `while (kbhit()) getch();`
- * end, and each Esc getch gives counts BGI_IDLE_ESC_MS of idleness, so
- * that a loop waiting for another key ends too (bgi_idle), as in graphics
- * mode. Before, text mode's kbhit said 0 for ever: a hung CI job. */
+ * terminal both read, or a refused script, which opens no source): kbhit's
+ * Esc alternates (text_esc) so that both `while (!kbhit())` and
+ * `while (kbhit()) getch();` end, and each Esc getch gives counts
+ * BGI_IDLE_ESC_MS of idleness, so that a loop waiting for another key ends
+ * too (bgi_idle), as in graphics mode. Before, text mode's kbhit said 0 for
+ * ever: a hung CI job. */
 static bool text_esc;
 
 /* Keys come from the terminal itself in text mode: before initgraph, and
@@ -144,8 +141,10 @@ static bgi_input *input_of(struct bgi *g)
     if (g->opened)
         return &g->input;
     if (!text_input_open) {
-        script_refused = bgi_require_good_script() < 0;
-        if (!script_refused)
+        /* A malformed BGI_INPUT opens no source (the program would run on
+         * the terminal's or stdin's keys instead of the script's): the
+         * input has ended at once. */
+        if (bgi_require_good_script() == 0)
             bgi_input_open(&text_input, false);
         text_input_open = true;
     }
@@ -243,11 +242,13 @@ BGI_EXPORT int bgi_kbhit(struct bgi *g)
     bgi_input *in = input_of(g);
     if (!bgi_keyq_empty(&in->q) || bgi_input_poll(in, 0))
         return 1;
-    if (in == &text_input && (script_refused || bgi_input_exhausted(in))) {
+    if (!bgi_input_exhausted(in))
+        return 0;
+    if (!g->opened) { /* text mode */
         text_esc = !text_esc;
         return text_esc; /* the Esc getch then gives */
     }
-    if (!bgi_input_exhausted(in) || !g->opened || g->realtime)
+    if (g->realtime)
         return 0;
     /* A kbhit() loop with no input left: 1 ms of virtual time per call,
      * and an Esc "arrives" every BGI_IDLE_KBHIT_MS. */

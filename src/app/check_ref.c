@@ -14,14 +14,6 @@
 
 enum { SEED_FILL_COLOR = 10 }; /* seed_fill.c's FILL */
 
-static int param_index(const struct lab_args *a, const char *name)
-{
-    for (int i = 0; i < a->module->nparams; i++)
-        if (!strcmp(a->module->params[i].name, name))
-            return i;
-    return -1;
-}
-
 /* The program draws the boundary itself (in its own colour, not graded):
  * only what the fill paints is compared, against the polygon. */
 int check_ref_seed_fill(const struct lab_args *a, struct lab_result *r, struct lab_shape *also)
@@ -58,7 +50,7 @@ int check_ref_rotation(const struct lab_args *a, struct lab_result *r, struct la
     struct lab_args m = *a;
     char text[128], err[256];
     snprintf(text, sizeof text, "%.17g,%.17g %.17g,%.17g", xy[0], -xy[1], xy[2], -xy[3]);
-    int ipy = param_index(&m, "py");
+    int ipy = lab_param_index(m.module, "py");
     if (lab_args_set(&m, "points", text, err, sizeof err) < 0 || ipy < 0)
         return lab_fail(r, "%s", err);
     m.v[ipy].num = -a->v[ipy].num;
@@ -90,7 +82,7 @@ int check_ref_rotation(const struct lab_args *a, struct lab_result *r, struct la
 
 static void set_num(struct lab_args *a, const char *name, double v)
 {
-    int i = param_index(a, name);
+    int i = lab_param_index(a->module, name);
     if (i >= 0)
         a->v[i].num = v;
 }

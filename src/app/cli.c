@@ -199,16 +199,13 @@ int parse_params(struct lab_args *a, int argc, char **argv, int from,
         } else {
             snprintf(name, sizeof name, "%s", opt + 2);
             if (i + 1 >= argc) {
-                const struct lab_param *p = NULL;
-                for (int k = 0; k < a->module->nparams && !p; k++)
-                    if (!strcmp(a->module->params[k].name, name))
-                        p = &a->module->params[k];
+                int k = lab_param_index(a->module, name);
                 char what[600];
-                if (!p) { /* says it has no such parameter, and which it has */
+                if (k < 0) { /* says it has no such parameter, and which it has */
                     lab_args_set(a, name, "", err, sizeof err);
                     fprintf(stderr, "bgilab %s: %s\n", a->module->name, err);
                 } else {
-                    param_takes(p, what, sizeof what);
+                    param_takes(&a->module->params[k], what, sizeof what);
                     fprintf(stderr, "bgilab %s: %s needs a value: %s\n", a->module->name, opt, what);
                 }
                 return -1;

@@ -91,6 +91,9 @@ int lab_given(const struct lab_args *a, const char *name);
 /* lab_text - a LAB_FILE value ("" for none; points into a). */
 const char *lab_text(const struct lab_args *a, const char *name);
 
+/* lab_param_index - the index in m->params of the parameter called name,
+ * or -1 when m has none. */
+int lab_param_index(const struct lab_module *m, const char *name);
 /* lab_args_defaults - every parameter at its default. Returns 0, or -1 if a
  * default itself is invalid (a bug in the module; tests check this). */
 int lab_args_defaults(const struct lab_module *m, struct lab_args *a);

@@ -16,7 +16,7 @@
 #include "../filekind.h"
 #include "lab.h"
 
-static int find_param(const struct lab_module *m, const char *name)
+int lab_param_index(const struct lab_module *m, const char *name)
 {
     for (int i = 0; i < m->nparams; i++)
         if (strcmp(m->params[i].name, name) == 0)
@@ -26,7 +26,7 @@ static int find_param(const struct lab_module *m, const char *name)
 
 static const struct lab_value *value_of(const struct lab_args *a, const char *name)
 {
-    int i = find_param(a->module, name);
+    int i = lab_param_index(a->module, name);
     if (i < 0) {
         fprintf(stderr, "bgilab: BUG: module %s has no parameter '%s'\n", a->module->name, name);
         return NULL;
@@ -73,7 +73,7 @@ static int choice_word(const char *choices, int k, char *buf, size_t len)
 const char *lab_choice_word(const struct lab_args *a, const char *name)
 {
     static char word[64];
-    int i = find_param(a->module, name);
+    int i = lab_param_index(a->module, name);
     if (i < 0 || a->module->params[i].type != LAB_CHOICE)
         return "";
     if (choice_word(a->module->params[i].choices, a->v[i].choice, word, sizeof word) < 0)
@@ -116,7 +116,7 @@ int lab_args_defaults(const struct lab_module *m, struct lab_args *a)
 
 int lab_given(const struct lab_args *a, const char *name)
 {
-    int i = find_param(a->module, name);
+    int i = lab_param_index(a->module, name);
     return i >= 0 && (a->given >> i & 1u);
 }
 
@@ -231,7 +231,7 @@ static int set_file(const struct lab_param *p, struct lab_value *v, const char *
 static int set_value(struct lab_args *a, const char *name, const char *text, char *err, size_t errlen)
 {
     const struct lab_module *m = a->module;
-    int i = find_param(m, name);
+    int i = lab_param_index(m, name);
     if (i < 0) {
         int w = snprintf(err, errlen, "%s has no parameter --%s (it has:", m->name, name);
         for (int k = 0; k < m->nparams && w > 0 && (size_t)w < errlen; k++)
@@ -331,7 +331,7 @@ void lab_args_format(const struct lab_args *a, int i, char *buf, size_t len)
 int lab_args_set(struct lab_args *a, const char *name, const char *text, char *err, size_t errlen)
 {
     int r = set_value(a, name, text, err, errlen);
-    int i = r == 0 ? find_param(a->module, name) : -1;
+    int i = r == 0 ? lab_param_index(a->module, name) : -1;
     if (i >= 0)
         a->given |= 1u << i;
     return r;

@@ -191,14 +191,8 @@ BGI_EXPORT void gettextinfo(struct text_info *r)
     bgi_textlayer *t = layer();
     memset(r, 0, sizeof *r);
     bgi_ts_info(r);
-    if (t) {
-        r->winleft = (unsigned char)(t->s.wl + 1);
-        r->wintop = (unsigned char)(t->s.wt + 1);
-        r->winright = (unsigned char)(t->s.wr + 1);
-        r->winbottom = (unsigned char)(t->s.wb + 1);
-        r->screenwidth = (unsigned char)(t->s.cols > 255 ? 255 : t->s.cols);
-        r->screenheight = (unsigned char)(t->s.rows > 255 ? 255 : t->s.rows);
-    }
+    if (t)
+        bgi_ts_screen_info(&t->s, r);
     r->attribute = (unsigned char)bgi_ts_attr();
     r->normattr = 0x07;
     r->curx = (unsigned char)wherex();

@@ -75,14 +75,18 @@ void bgi_ts_cursortype(int type)
     fflush(stdout);
 }
 
-void bgi_ts_info(struct text_info *r)
+void bgi_ts_screen_info(const bgi_tscreen *s, struct text_info *r)
 {
-    const bgi_tscreen *s = bgi_ts_screen();
     r->winleft = (unsigned char)(s->wl + 1);
     r->wintop = (unsigned char)(s->wt + 1);
     r->winright = (unsigned char)(s->wr + 1);
     r->winbottom = (unsigned char)(s->wb + 1);
-    r->screenwidth = (unsigned char)s->cols;
-    r->screenheight = (unsigned char)s->rows;
+    r->screenwidth = (unsigned char)(s->cols > 255 ? 255 : s->cols);
+    r->screenheight = (unsigned char)(s->rows > 255 ? 255 : s->rows);
+}
+
+void bgi_ts_info(struct text_info *r)
+{
+    bgi_ts_screen_info(bgi_ts_screen(), r);
     r->currmode = (unsigned char)mode_now;
 }

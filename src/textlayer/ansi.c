@@ -2,6 +2,7 @@
 #include "ansi.h"
 
 #include <stdio.h>
+#include <string.h>
 #include <unistd.h>
 
 #define COLS 80
@@ -122,13 +123,7 @@ static bgi_tscreen *ts(void)
     return &screen;
 }
 
-void bgi_ts_write(const char *s)
-{
-    size_t n = 0;
-    while (s[n])
-        n++;
-    bgi_tscreen_write(ts(), s, n, 0);
-}
+void bgi_ts_write(const char *s) { bgi_tscreen_write(ts(), s, strlen(s), 0); }
 
 void bgi_ts_clrscr(void)
 {

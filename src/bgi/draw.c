@@ -12,9 +12,12 @@
 /* putpixel's rare cases: a true colour, or a page of 32-bit cells. */
 static __attribute__((noinline)) void put_wide(struct bgi *g, bgi_canvas *p, int x, int y, int color)
 {
-    if (!bgi_canvas_store(p, x, y, bgi_color_cell(g, color)))
+    bgi_cell v = bgi_color_cell(g, color);
+    if (!bgi_canvas_store(p, x, y, v))
         return;
+    p->keep_rgb_rows = bgi_cell_rgb(v); /* a true colour keeps the row's mark (canvas.h) */
     bgi_canvas_damage(p, x, y, x, y);
+    p->keep_rgb_rows = false;
     bgi_drawn(g);
 }
 

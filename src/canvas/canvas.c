@@ -4,11 +4,16 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "graphics.h"
+
+_Static_assert(BGI_CELL_RGB == BAREBGI_RGB_FLAG, "canvas.h names the true-colour bit");
+
 int bgi_canvas_init(bgi_canvas *c, int w, int h)
 {
     c->px8 = NULL;
     c->px32 = NULL;
-    c->wide = c->widen_failed = false;
+    c->rgb_rows = NULL;
+    c->wide = c->widen_failed = c->keep_rgb_rows = false;
     c->w = c->h = c->stride = 0;
     c->dirty = bgi_rect_empty();
     if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
@@ -26,8 +31,10 @@ void bgi_canvas_free(bgi_canvas *c)
 {
     free(c->px8);
     free(c->px32);
+    free(c->rgb_rows);
     c->px8 = NULL;
     c->px32 = NULL;
+    c->rgb_rows = NULL;
     c->wide = false;
     c->w = c->h = c->stride = 0;
 }
@@ -44,13 +51,19 @@ int bgi_canvas_widen(bgi_canvas *c)
          * band to RGB565 lost a sixth of its speed). */
         size_t bytes = (n * sizeof *c->px32 + 63) & ~(size_t)63;
         c->px32 = aligned_alloc(64, bytes);
-        if (!c->px32) {
+        c->rgb_rows = malloc((size_t)c->h);
+        if (!c->px32 || !c->rgb_rows) {
+            free(c->px32);
+            free(c->rgb_rows);
+            c->px32 = NULL;
+            c->rgb_rows = NULL;
             c->widen_failed = true;
             return -ENOMEM;
         }
     }
     for (size_t i = 0; i < n; i++)
         c->px32[i] = c->px8[i];
+    memset(c->rgb_rows, 0, (size_t)c->h); /* indices, all of them */
     c->wide = true;
     return 0;
 }
@@ -68,6 +81,7 @@ int bgi_canvas_clear(bgi_canvas *c, bgi_cell v)
             return -ENOMEM;
         for (size_t i = 0; i < n; i++)
             c->px32[i] = v;
+        memset(c->rgb_rows, bgi_cell_rgb(v), (size_t)c->h);
     }
     bgi_canvas_damage_all(c);
     return 0;
@@ -102,6 +116,21 @@ void bgi_canvas_damage(bgi_canvas *c, int x0, int y0, int x1, int y1)
     bgi_rect all = { 0, 0, c->w - 1, c->h - 1 };
     bgi_rect r = { x0, y0, x1, y1 };
     r = bgi_rect_intersect(r, all);
-    if (!bgi_rect_is_empty(r))
-        c->dirty = bgi_rect_union(c->dirty, r);
+    if (bgi_rect_is_empty(r))
+        return;
+    c->dirty = bgi_rect_union(c->dirty, r);
+    if (c->rgb_rows && !c->keep_rgb_rows)
+        memset(c->rgb_rows + r.y0, 0, (size_t)(r.y1 - r.y0 + 1));
+}
+
+void bgi_canvas_mark_rgb_rows(bgi_canvas *c, int y0, int y1)
+{
+    if (!c->wide || !c->rgb_rows)
+        return;
+    if (y0 < 0)
+        y0 = 0;
+    if (y1 > c->h - 1)
+        y1 = c->h - 1;
+    if (y0 <= y1)
+        memset(c->rgb_rows + y0, 1, (size_t)(y1 - y0 + 1));
 }

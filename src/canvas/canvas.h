@@ -38,11 +38,29 @@ typedef struct bgi_canvas {
     int w, h;
     int stride;     /* in cells */
     bgi_rect dirty; /* damage since the last present; empty when clean */
+    /* Per row, with px32 (and only meaningful while wide): nonzero when
+     * every cell of the row is known to hold a true colour, so that a
+     * present may convert it without telling kinds of cell apart (on the
+     * 565 pack that test is a sixth of the instructions). A hint that errs
+     * only one way: a row not marked may still be all true colours. Set by
+     * bgi_canvas_clear and bgi_canvas_mark_rgb_rows; dropped by
+     * bgi_canvas_damage, which every writer calls for what it wrote,
+     * except while keep_rgb_rows says the write keeps it. */
+    uint8_t *rgb_rows;
+    /* Set by a writer around a write that leaves every true-colour cell a
+     * true colour (COPY, OR or AND of true colours only); the damage of
+     * that write then keeps the rows' marks. */
+    bool keep_rgb_rows;
 } bgi_canvas;
 
 /* Allocates a w x h byte canvas filled with 0. Returns 0 or -ENOMEM / -EINVAL. */
 int bgi_canvas_init(bgi_canvas *c, int w, int h);
 void bgi_canvas_free(bgi_canvas *c);
+
+/* The bit that makes a value a true colour (graphics.h's BAREBGI_RGB_FLAG,
+ * which canvas.c checks this against), and whether v has it. */
+#define BGI_CELL_RGB 0x04000000u
+static inline bool bgi_cell_rgb(bgi_cell v) { return (v & BGI_CELL_RGB) != 0; }
 
 /* True when v can be stored in a byte cell. */
 static inline bool bgi_cell_narrow(bgi_cell v) { return v <= 0xFFu; }
@@ -115,8 +133,20 @@ static inline bgi_rect bgi_rect_intersect(bgi_rect a, bgi_rect b)
 }
 bgi_rect bgi_rect_union(bgi_rect a, bgi_rect b);
 
-/* Adds a rectangle (clipped to the canvas) to the damage. */
+/* Adds a rectangle (clipped to the canvas) to the damage: what a writer
+ * calls for the cells it wrote. It drops the true-colour marks of the
+ * rows it covers, unless c->keep_rgb_rows. */
 void bgi_canvas_damage(bgi_canvas *c, int x0, int y0, int x1, int y1);
+/* Rows y0..y1 (clipped) now hold true colours in every cell: a writer
+ * that has just filled them whole with true colours says so. */
+void bgi_canvas_mark_rgb_rows(bgi_canvas *c, int y0, int y1);
+/* True when row y (inside the canvas) is marked (see rgb_rows). */
+static inline bool bgi_canvas_row_rgb(const bgi_canvas *c, int y)
+{
+    return c->wide && c->rgb_rows && c->rgb_rows[y];
+}
+/* The whole page is to be shown again (a palette change, a page flip): no
+ * cell was written, so it keeps the marks. Writers use bgi_canvas_damage. */
 static inline void bgi_canvas_damage_all(bgi_canvas *c)
 {
     c->dirty.x0 = 0;

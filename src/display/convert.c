@@ -272,7 +272,7 @@ static inline bgi_v16 plane_lookup(bgi_v16 plane, bgi_v16 ix) { return __builtin
  * constants and the saved registers cost a sixth of a 640-cell row. */
 typedef void row32_fn(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in,
                       size_t stride, int n, int rows, int s, const uint32_t *restrict dlut,
-                      const bgi_v16 *restrict planes);
+                      const bgi_v16 *restrict planes, bool all_rgb);
 struct bgi_row32_set {
     const char *isa;
     row32_fn *xrgb, *xbgr, *rgb565, *bgr565;
@@ -513,8 +513,17 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
          * whole-vector stores, in order, that memcpy would make
          * (write-only still): the row buffer cost a second pass over
          * the same bytes. */
-        row32(dst, cv->dst.pitch, bgi_canvas_row32(page, r.y0) + r.x0, (size_t)page->stride, n,
-              r.y1 - r.y0 + 1, s, cv->dlut, planes);
+        /* by runs of rows marked all true colours or not (canvas.h) */
+        for (int y = r.y0; y <= r.y1;) {
+            bool rgb = bgi_canvas_row_rgb(page, y);
+            int y1 = y;
+            while (y1 < r.y1 && bgi_canvas_row_rgb(page, y1 + 1) == rgb)
+                y1++;
+            row32(dst + (size_t)(y - r.y0) * (size_t)s * cv->dst.pitch, cv->dst.pitch,
+                  bgi_canvas_row32(page, y) + r.x0, (size_t)page->stride, n, y1 - y + 1, s,
+                  cv->dlut, planes, rgb);
+            y = y1 + 1;
+        }
         return;
     }
     for (int y = r.y0; y <= r.y1; y++) {

@@ -406,12 +406,17 @@ static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *
 {
     return (VU)__builtin_shufflevector((VH)f[0], (VH)f[1], R32_EVEN(R32_LANES2));
 }
+/* A group of true colours x, packed and emitted at out. */
+#define R32_EMIT_RGB(x, CHUNK, PACK, EMIT, L)                                                \
+    _Pragma("GCC unroll 8") for (int j = 0; j < GN / (L); j++)                                \
+        R32(EMIT)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch,                           \
+                  R32(CHUNK##_##PACK)(x + j * ((L) / NV)), s)
 #define R32_DEFINE_ROW(NAME, T, PACK, CHUNK, EMIT, L)                                        \
     R32_DEFINE_MIXED(NAME, T, PACK, CHUNK, EMIT, L)                                          \
     static inline __attribute__((always_inline)) void R32(NAME##_s)(                       \
         uint8_t *restrict row_out, size_t pitch, const uint32_t *restrict row_in,            \
         size_t stride, int n, int rows, const int s, const uint32_t *restrict dlut,          \
-        const bgi_v16 *restrict planes)                                                      \
+        const bgi_v16 *restrict planes, bool all_rgb)                                        \
     {                                                                                        \
         R32_SMALL_SETUP                                                                      \
         const size_t step = (size_t)GN * (size_t)s * sizeof(T);                              \
@@ -419,14 +424,17 @@ static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *
         uint8_t *restrict out = row_out;                                                     \
         const uint32_t *restrict in = row_in;                                                \
         int i = 0;                                                                           \
+        if (all_rgb) /* the rows are marked all true colours: no test (canvas.h) */          \
+            for (; i + GN <= n; i += GN, out += step) {                                      \
+                R32_LOAD_GROUP_KEPT(x, in + i, R32_KEEP_##PACK);                             \
+                R32_EMIT_RGB(x, CHUNK, PACK, EMIT, L);                                       \
+            }                                                                                \
         while (i + GN <= n) {                                                                \
             for (; i + GN <= n; i += GN, out += step) { /* true colours */                   \
                 R32_LOAD_GROUP_KEPT(x, in + i, R32_KEEP_##PACK);                             \
                 if (!R32_ALL_RGB(x))                                                         \
                     break;                                                                   \
-                _Pragma("GCC unroll 8") for (int j = 0; j < GN / (L); j++)                    \
-                    R32(EMIT)(out + (size_t)j * sizeof(VU) * (size_t)s, pitch,               \
-                              R32(CHUNK##_##PACK)(x + j * ((L) / NV)), s);                   \
+                R32_EMIT_RGB(x, CHUNK, PACK, EMIT, L);                                       \
             }                                                                                \
             for (; i + GN <= n; i += GN, out += step) { /* indices below 16 */               \
                 R32_LOAD_GROUP(x, in + i);                                                   \
@@ -467,13 +475,14 @@ static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *
     }                                                                                        \
     static void R32(NAME)(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in,  \
                           size_t stride, int n, int rows, int s,                             \
-                          const uint32_t *restrict dlut, const bgi_v16 *restrict planes)     \
+                          const uint32_t *restrict dlut, const bgi_v16 *restrict planes,     \
+                          bool all_rgb)                                                      \
     {                                                                                        \
         switch (s) {                                                                         \
-        case 1: R32(NAME##_s)(out, pitch, in, stride, n, rows, 1, dlut, planes); break;      \
-        case 2: R32(NAME##_s)(out, pitch, in, stride, n, rows, 2, dlut, planes); break;      \
-        case 3: R32(NAME##_s)(out, pitch, in, stride, n, rows, 3, dlut, planes); break;      \
-        default: R32(NAME##_s)(out, pitch, in, stride, n, rows, s, dlut, planes); break;     \
+        case 1: R32(NAME##_s)(out, pitch, in, stride, n, rows, 1, dlut, planes, all_rgb); break; \
+        case 2: R32(NAME##_s)(out, pitch, in, stride, n, rows, 2, dlut, planes, all_rgb); break; \
+        case 3: R32(NAME##_s)(out, pitch, in, stride, n, rows, 3, dlut, planes, all_rgb); break; \
+        default: R32(NAME##_s)(out, pitch, in, stride, n, rows, s, dlut, planes, all_rgb); break; \
         }                                                                                    \
     }
 
@@ -501,3 +510,4 @@ static const row32_set R32(row32_set) = {
 #undef R32_KEEP_pack_id
 #undef R32_KEEP_swap_rb
 #undef R32_ALL_RGB
+#undef R32_EMIT_RGB

@@ -147,6 +147,8 @@ bool bgi_text_bitmap_draw(bgi_canvas *c, bgi_rect clip, bool whole_chars, int64_
     }
     if (bgi_rect_is_empty(drawn))
         return false;
+    c->keep_rgb_rows = bgi_cell_rgb(color); /* only color was written (canvas.h) */
     bgi_canvas_damage(c, drawn.x0, drawn.y0, drawn.x1, drawn.y1);
+    c->keep_rgb_rows = false;
     return true;
 }

@@ -395,7 +395,8 @@ static void lazy_present_bench(void)
 /* A page with content (lines of every colour), not a blank one: byte
  * cells, as lab programs have; then with a true-colour bar, which makes it
  * a page of 32-bit cells holding mostly indices; then a page of true
- * colours only (a gradient, as WinBGIm programs draw). */
+ * colours only (a gradient, as WinBGIm programs draw), each row a line
+ * across the page, which marks it all true colours (canvas.h). */
 static void present_section(long nl)
 {
     w_lines(count(20000) < nl ? count(20000) : nl);
@@ -408,6 +409,18 @@ static void present_section(long nl)
         line(0, y, 639, y);
     }
     present_benches("-rgb");
+    /* The same gradient with its rows not marked as all true colours
+     * (canvas.h): each row once held an index and was then drawn in two
+     * halves, so the present tells the kinds of cell apart group by group,
+     * as for any true-colour page that was not cleared or filled to the
+     * edges in a true colour. Its checksums are the `rgb` page's. */
+    for (int y = 0; y < 480; y++) {
+        putpixel(0, y, WHITE);
+        setcolor(COLOR(y / 2, 255 - y / 2, (y * 7) & 255));
+        line(0, y, 319, y);
+        line(320, y, 639, y);
+    }
+    present_benches("-rgb-unmarked");
 }
 
 int main(int argc, char **argv)

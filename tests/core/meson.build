@@ -4,7 +4,7 @@ core_env.set('BGI_FONTDIR', fontdir)
 core_inc = [internal_inc, public_inc, config_inc]
 core_tests = ['init', 'palette', 'keys', 'textkeys', 'viewport', 'badinput', 'behaviour', 'cells',
   'memtext']
-core_tests += ['beforeinit', 'fallback']
+core_tests += ['beforeinit', 'fallback', 'rgbrows']
 foreach t : core_tests
   exe = executable('test-core-' + t, 'test_' + t + '.c',
     include_directories : core_inc,

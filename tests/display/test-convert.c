@@ -149,6 +149,16 @@ static void fill_wide_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
                 v = h;
             bgi_canvas_set(c, x, y, v);
         }
+    /* Every other row of true colours only is marked so (canvas.h), as the
+     * writers mark rows they fill whole: the converter goes through those
+     * without its group test, and the others beside them with it. */
+    for (int y = 0; y < c->h; y += 2) {
+        bool all = true;
+        for (int x = 0; x < c->w && all; x++)
+            all = (bgi_canvas_get(c, x, y) & BAREBGI_RGB_FLAG) != 0;
+        if (all)
+            bgi_canvas_mark_rgb_rows(c, y, y);
+    }
 }
 
 /*

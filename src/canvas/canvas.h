@@ -43,9 +43,11 @@ typedef struct bgi_canvas {
      * present may convert it without telling kinds of cell apart (on the
      * 565 pack that test is a sixth of the instructions). A hint that errs
      * only one way: a row not marked may still be all true colours. Set by
-     * bgi_canvas_clear and bgi_canvas_mark_rgb_rows; dropped by
-     * bgi_canvas_damage, which every writer calls for what it wrote,
-     * except while keep_rgb_rows says the write keeps it. */
+     * bgi_canvas_clear and bgi_canvas_mark_rgb_rows, and by a present that
+     * converted a whole row and found it so (convert.c writes the marks of
+     * a page it is given const: they are a hint about the cells, not
+     * cells); dropped by bgi_canvas_damage, which every writer calls for
+     * what it wrote, except while keep_rgb_rows says the write keeps it. */
     uint8_t *rgb_rows;
     /* Set by a writer around a write that leaves every true-colour cell a
      * true colour (COPY, OR or AND of true colours only); the damage of

@@ -272,7 +272,7 @@ static inline bgi_v16 plane_lookup(bgi_v16 plane, bgi_v16 ix) { return __builtin
  * constants and the saved registers cost a sixth of a 640-cell row. */
 typedef void row32_fn(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in,
                       size_t stride, int n, int rows, int s, const uint32_t *restrict dlut,
-                      const bgi_v16 *restrict planes, bool all_rgb);
+                      const bgi_v16 *restrict planes, bool all_rgb, uint8_t *restrict learn);
 struct bgi_row32_set {
     const char *isa;
     row32_fn *xrgb, *xbgr, *rgb565, *bgr565;
@@ -513,7 +513,11 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
          * whole-vector stores, in order, that memcpy would make
          * (write-only still): the row buffer cost a second pass over
          * the same bytes. */
-        /* by runs of rows marked all true colours or not (canvas.h) */
+        /* By runs of rows marked all true colours (canvas.h) or not; a
+         * whole row not marked that turns out to be all true colours is
+         * marked as it is converted (the marks are the page's hint, not
+         * its cells; every write after this drops or keeps them). */
+        uint8_t *learn = r.x0 == 0 && n == page->w ? page->rgb_rows : NULL;
         for (int y = r.y0; y <= r.y1;) {
             bool rgb = bgi_canvas_row_rgb(page, y);
             int y1 = y;
@@ -521,7 +525,7 @@ static void convert_rect(bgi_converter *cv, const bgi_canvas *page, bgi_rect r)
                 y1++;
             row32(dst + (size_t)(y - r.y0) * (size_t)s * cv->dst.pitch, cv->dst.pitch,
                   bgi_canvas_row32(page, y) + r.x0, (size_t)page->stride, n, y1 - y + 1, s,
-                  cv->dlut, planes, rgb);
+                  cv->dlut, planes, rgb, rgb || !learn ? NULL : learn + y);
             y = y1 + 1;
         }
         return;

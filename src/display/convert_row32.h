@@ -416,7 +416,7 @@ static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *
     static inline __attribute__((always_inline)) void R32(NAME##_s)(                       \
         uint8_t *restrict row_out, size_t pitch, const uint32_t *restrict row_in,            \
         size_t stride, int n, int rows, const int s, const uint32_t *restrict dlut,          \
-        const bgi_v16 *restrict planes, bool all_rgb)                                        \
+        const bgi_v16 *restrict planes, bool all_rgb, uint8_t *restrict learn)               \
     {                                                                                        \
         R32_SMALL_SETUP                                                                      \
         const size_t step = (size_t)GN * (size_t)s * sizeof(T);                              \
@@ -424,6 +424,7 @@ static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *
         uint8_t *restrict out = row_out;                                                     \
         const uint32_t *restrict in = row_in;                                                \
         int i = 0;                                                                           \
+        bool rgb_only = true; /* no group or cell of another kind met in the row */          \
         if (all_rgb) /* the rows are marked all true colours: no test (canvas.h) */          \
             for (; i + GN <= n; i += GN, out += step) {                                      \
                 R32_LOAD_GROUP_KEPT(x, in + i, R32_KEEP_##PACK);                             \
@@ -436,6 +437,8 @@ static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *
                     break;                                                                   \
                 R32_EMIT_RGB(x, CHUNK, PACK, EMIT, L);                                       \
             }                                                                                \
+            if (i + GN <= n)                                                                 \
+                rgb_only = false; /* the loop above stopped at another kind */               \
             for (; i + GN <= n; i += GN, out += step) { /* indices below 16 */               \
                 R32_LOAD_GROUP(x, in + i);                                                   \
                 if (!R32(small_##EMIT)(out, pitch, x, s, &tab))                              \
@@ -467,22 +470,25 @@ static inline __attribute__((always_inline)) VU R32(pixel_mask_emit2)(const VU *
         }                                                                                    \
         for (; i < n; i++, out += (size_t)s * sizeof(T)) {                                   \
             T v = (T)CELL32(in[i], PACK);                                                    \
+            rgb_only &= (in[i] & BAREBGI_RGB_FLAG) != 0;                                     \
             for (int r = 0; r < s; r++)                                                      \
                 for (int j = 0; j < s; j++)                                                  \
                     memcpy(out + (size_t)r * pitch + (size_t)j * sizeof v, &v, sizeof v);    \
         }                                                                                    \
+        if (learn && rgb_only)                                                               \
+            learn[y] = 1; /* a whole row, found all true colours: marked (canvas.h) */       \
         }                                                                                    \
     }                                                                                        \
     static void R32(NAME)(uint8_t *restrict out, size_t pitch, const uint32_t *restrict in,  \
                           size_t stride, int n, int rows, int s,                             \
                           const uint32_t *restrict dlut, const bgi_v16 *restrict planes,     \
-                          bool all_rgb)                                                      \
+                          bool all_rgb, uint8_t *restrict learn)                             \
     {                                                                                        \
         switch (s) {                                                                         \
-        case 1: R32(NAME##_s)(out, pitch, in, stride, n, rows, 1, dlut, planes, all_rgb); break; \
-        case 2: R32(NAME##_s)(out, pitch, in, stride, n, rows, 2, dlut, planes, all_rgb); break; \
-        case 3: R32(NAME##_s)(out, pitch, in, stride, n, rows, 3, dlut, planes, all_rgb); break; \
-        default: R32(NAME##_s)(out, pitch, in, stride, n, rows, s, dlut, planes, all_rgb); break; \
+        case 1: R32(NAME##_s)(out, pitch, in, stride, n, rows, 1, dlut, planes, all_rgb, learn); break; \
+        case 2: R32(NAME##_s)(out, pitch, in, stride, n, rows, 2, dlut, planes, all_rgb, learn); break; \
+        case 3: R32(NAME##_s)(out, pitch, in, stride, n, rows, 3, dlut, planes, all_rgb, learn); break; \
+        default: R32(NAME##_s)(out, pitch, in, stride, n, rows, s, dlut, planes, all_rgb, learn); break; \
         }                                                                                    \
     }
 

@@ -56,6 +56,9 @@ static unsigned long long page_checksum(void)
 
 static double scale = 1.0;
 static const char *present_only; /* a part of the present labels to run, or NULL */
+/* Drop the rows' true-colour marks before each present (canvas.h), so that
+ * every one is timed as the first present of such rows. */
+static bool present_unmarked;
 static long count(double n) { return (long)(n * scale) + 1; }
 
 /* Runs work() three times (same seed each time) and returns the best ops/s. */
@@ -294,8 +297,11 @@ static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
         double r = n / (now() - t);
         best_copy = r > best_copy ? r : best_copy;
         t = now();
-        for (long i = 0; i < n; i++)
+        for (long i = 0; i < n; i++) {
+            if (present_unmarked) /* 32 or 480 bytes: counted with the present */
+                memset(canvas()->rgb_rows + y0, 0, (size_t)rows);
             bgi_convert(&cv, canvas(), lut, area);
+        }
         r = n / (now() - t);
         best_conv = r > best_conv ? r : best_conv;
     }
@@ -411,16 +417,20 @@ static void present_section(long nl)
     present_benches("-rgb");
     /* The same gradient with its rows not marked as all true colours
      * (canvas.h): each row once held an index and was then drawn in two
-     * halves, so the present tells the kinds of cell apart group by group,
-     * as for any true-colour page that was not cleared or filled to the
-     * edges in a true colour. Its checksums are the `rgb` page's. */
+     * halves, and the marks a present learns are dropped before each one,
+     * so the present tells the kinds of cell apart group by group, as the
+     * first present of any true-colour rows that were not cleared or
+     * filled to the edges in a true colour. Its checksums are the `rgb`
+     * page's. */
     for (int y = 0; y < 480; y++) {
         putpixel(0, y, WHITE);
         setcolor(COLOR(y / 2, 255 - y / 2, (y * 7) & 255));
         line(0, y, 319, y);
         line(320, y, 639, y);
     }
+    present_unmarked = true;
     present_benches("-rgb-unmarked");
+    present_unmarked = false;
 }
 
 int main(int argc, char **argv)

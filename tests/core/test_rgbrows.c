@@ -139,6 +139,30 @@ static void marks_set_and_kept(void)
     setfillstyle(HATCH_FILL, COLOR(9, 9, 9)); /* its 0-bits are index 0 */
     bar(-1, 70, 640, 75);
     CHECK(!bgi_canvas_row_rgb(c, 72));
+
+    putpixel(0, 90, RED); /* row 90: an index, then true colours all over, in two halves */
+    setcolor(COLOR(5, 6, 7));
+    line(0, 90, 300, 90);
+    line(301, 90, 639, 90);
+    CHECK(!bgi_canvas_row_rgb(c, 90));
+    setfillstyle(SOLID_FILL, COLOR(3, 3, 3)); /* rows 100-109 likewise */
+    bar(0, 100, 639, 109);
+    putpixel(10, 105, RED);
+    putpixel(10, 105, COLOR(3, 3, 3));
+    CHECK(!bgi_canvas_row_rgb(c, 105));
+    CHECK(bgi_canvas_row_rgb(c, 104));
+    /* a present of part of the rows does not learn them (it saw only part) */
+    bgi_surface s = { malloc(640 * 480 * 4), 640 * 4, 640, 480, BGI_PIX_XRGB8888 };
+    bgi_converter cv;
+    CHECK_EQ(bgi_converter_init(&cv, &s, 640, 480, 1), 0);
+    bgi_convert(&cv, c, bgi_palette_lut(bgi_current()), (bgi_rect){ 1, 80, 639, 110 });
+    bgi_convert(&cv, c, bgi_palette_lut(bgi_current()), (bgi_rect){ 0, 80, 600, 110 });
+    CHECK(!bgi_canvas_row_rgb(c, 90) && !bgi_canvas_row_rgb(c, 105));
+    bgi_convert(&cv, c, bgi_palette_lut(bgi_current()), (bgi_rect){ 0, 80, 639, 110 });
+    CHECK(bgi_canvas_row_rgb(c, 90) && bgi_canvas_row_rgb(c, 105)); /* the whole rows: learnt */
+    CHECK(!bgi_canvas_row_rgb(c, 80) || broken_row(c) < 0);
+    bgi_converter_free(&cv);
+    free(s.base);
     CHECK(broken_row(c) < 0);
     check_converted("the single writes");
 
@@ -233,7 +257,7 @@ static void random_calls(void)
             wide_steps++;
             marked += marked_rows(c);
         }
-        if (i % 500 == 499)
+        if (i % 50 == 49) /* which also marks the whole rows it finds all true colours */
             check_converted("random calls");
     }
     setviewport(0, 0, 639, 479, 1);

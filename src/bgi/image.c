@@ -74,6 +74,15 @@ BGI_EXPORT void bgi_getimage(struct bgi *g, int left, int top, int right, int bo
     }
 }
 
+/* Whether the n cells at s are all true colours. */
+static bool all_rgb(const bgi_cell *s, size_t n)
+{
+    bgi_cell all = BAREBGI_RGB_FLAG;
+    for (size_t i = 0; i < n; i++)
+        all &= s[i];
+    return all != 0;
+}
+
 static inline bgi_cell combine(bgi_cell dst, bgi_cell src, int op, bgi_cell mask)
 {
     bgi_cell r;
@@ -137,7 +146,10 @@ void bgi_put_cells(struct bgi *g, int64_t x0, int64_t y0, int64_t w, int64_t h, 
         if (wide) {
             bgi_cell *d = bgi_canvas_row32(c, (int)y);
             if (op == COPY_PUT) {
-                memcpy(d + cx0, s + (cx0 - x0), (size_t)(cx1 - cx0 + 1) * sizeof(bgi_cell));
+                size_t n = (size_t)(cx1 - cx0 + 1);
+                memcpy(d + cx0, s + (cx0 - x0), n * sizeof(bgi_cell));
+                if (bgi_canvas_row_rgb(c, (int)y) && !all_rgb(s + (cx0 - x0), n))
+                    bgi_canvas_mark_rgb_rows(c, (int)y, (int)y, false);
                 continue;
             }
             for (int64_t x = cx0; x <= cx1; x++)
@@ -148,6 +160,11 @@ void bgi_put_cells(struct bgi *g, int64_t x0, int64_t y0, int64_t w, int64_t h, 
                 d[x] = (uint8_t)(op == COPY_PUT ? s[x - x0] : combine(d[x], s[x - x0], op, mask));
         }
     }
+    /* The rows' true-colour marks (canvas.h) are kept: a copy that brought
+     * an index dropped its row's above, and every other op on a true
+     * colour gives one (combine). */
+    c->keep_rgb_rows = wide;
     bgi_canvas_damage(c, (int)cx0, (int)cy0, (int)cx1, (int)cy1);
+    c->keep_rgb_rows = false;
     bgi_drawn(g);
 }

@@ -123,7 +123,7 @@ void bgi_canvas_damage(bgi_canvas *c, int x0, int y0, int x1, int y1)
         memset(c->rgb_rows + r.y0, 0, (size_t)(r.y1 - r.y0 + 1));
 }
 
-void bgi_canvas_mark_rgb_rows(bgi_canvas *c, int y0, int y1)
+void bgi_canvas_mark_rgb_rows(bgi_canvas *c, int y0, int y1, bool rgb)
 {
     if (!c->wide || !c->rgb_rows)
         return;
@@ -132,5 +132,5 @@ void bgi_canvas_mark_rgb_rows(bgi_canvas *c, int y0, int y1)
     if (y1 > c->h - 1)
         y1 = c->h - 1;
     if (y0 <= y1)
-        memset(c->rgb_rows + y0, 1, (size_t)(y1 - y0 + 1));
+        memset(c->rgb_rows + y0, rgb, (size_t)(y1 - y0 + 1));
 }

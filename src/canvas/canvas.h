@@ -139,9 +139,10 @@ bgi_rect bgi_rect_union(bgi_rect a, bgi_rect b);
  * calls for the cells it wrote. It drops the true-colour marks of the
  * rows it covers, unless c->keep_rgb_rows. */
 void bgi_canvas_damage(bgi_canvas *c, int x0, int y0, int x1, int y1);
-/* Rows y0..y1 (clipped) now hold true colours in every cell: a writer
- * that has just filled them whole with true colours says so. */
-void bgi_canvas_mark_rgb_rows(bgi_canvas *c, int y0, int y1);
+/* Rows y0..y1 (clipped) now hold true colours in every cell (rgb), or
+ * may not (!rgb): a writer that has just filled them whole with true
+ * colours says so, one that knows better than its damage says the other. */
+void bgi_canvas_mark_rgb_rows(bgi_canvas *c, int y0, int y1, bool rgb);
 /* True when row y (inside the canvas) is marked (see rgb_rows). */
 static inline bool bgi_canvas_row_rgb(const bgi_canvas *c, int y)
 {

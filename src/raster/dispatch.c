@@ -75,7 +75,7 @@ static void mark_whole_rows(bgi_canvas *c, bgi_rect clip, int64_t x0, int64_t y0
         return;
     int64_t lo = bgi__max64(bgi__min64(y0, y1), k.y0), hi = bgi__min64(bgi__max64(y0, y1), k.y1);
     if (lo <= hi)
-        bgi_canvas_mark_rgb_rows(c, (int)lo, (int)hi);
+        bgi_canvas_mark_rgb_rows(c, (int)lo, (int)hi, true);
 }
 
 void bgi_raster_pixel(bgi_canvas *c, bgi_rect clip, int64_t x, int64_t y, bgi_cell color, int op)

@@ -140,6 +140,23 @@ static void marks_set_and_kept(void)
     bar(-1, 70, 640, 75);
     CHECK(!bgi_canvas_row_rgb(c, 72));
 
+    /* images: a copy of true colours keeps the rows' marks, of an index
+     * drops them; any other op on a true colour gives one */
+    void *img = malloc(imagesize(0, 0, 49, 9));
+    getimage(100, 20, 149, 29, img); /* rows 20-25 green, 26-29 marked no more */
+    putimage(300, 0, img, COPY_PUT); /* onto rows 0-9: row 7 is the red line */
+    CHECK(bgi_canvas_row_rgb(c, 0) && bgi_canvas_row_rgb(c, 9));
+    putimage(300, 3, img, XOR_PUT);
+    putimage(300, 3, img, NOT_PUT);
+    CHECK(bgi_canvas_row_rgb(c, 3) && bgi_canvas_row_rgb(c, 12));
+    putpixel(120, 22, GREEN);
+    getimage(100, 20, 149, 29, img);
+    putimage(300, 0, img, COPY_PUT); /* row 2 gets the index */
+    CHECK(!bgi_canvas_row_rgb(c, 2) && bgi_canvas_row_rgb(c, 1) && bgi_canvas_row_rgb(c, 3));
+    putpixel(120, 22, COLOR(0, 200, 0));
+    free(img);
+    CHECK(broken_row(c) < 0);
+
     putpixel(0, 90, RED); /* row 90: an index, then true colours all over, in two halves */
     setcolor(COLOR(5, 6, 7));
     line(0, 90, 300, 90);

@@ -157,7 +157,7 @@ static void fill_wide_page(bgi_canvas *c, enum page_kind kind, uint32_t seed)
         for (int x = 0; x < c->w && all; x++)
             all = (bgi_canvas_get(c, x, y) & BAREBGI_RGB_FLAG) != 0;
         if (all)
-            bgi_canvas_mark_rgb_rows(c, y, y);
+            bgi_canvas_mark_rgb_rows(c, y, y, true);
     }
 }
 

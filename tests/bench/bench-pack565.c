@@ -1,7 +1,9 @@
 /*
  * bench-pack565.c - the AVX2 loop of true colours to RGB565 (the one present
- * of the speed table still below half of memcpy: the rgb page's 32-row band
- * at scale 1), measured alone beside memcpy, with the variants tried
+ * of 32-bit cells in the speed table still below half of memcpy: the first
+ * present of unmarked true-colour rows, a 32-row band at scale 1; rows
+ * marked all true colours go without the group test, the "no group test"
+ * variant here), measured alone beside memcpy, with the variants tried
  * instead of it. Not a test and not the library's code: each variant is a
  * copy of the loop with one thing changed, so that the README's "every
  * other pack tried was slower or equal" can be measured again. The first
@@ -158,6 +160,31 @@ __attribute__((noinline, target("avx2"))) static void v_test_two_groups(void)
     }
 }
 
+/* The group test on the integer side: the 32 cells' flags AND-ed as 16
+ * 64-bit words (the asm keeps GCC from making it vector code again), so
+ * that the vector pipes do only the pack. */
+__attribute__((noinline, target("avx2"))) static void v_scalar_test(void)
+{
+    const uint64_t flags = (uint64_t)BAREBGI_RGB_FLAG << 32 | BAREBGI_RGB_FLAG;
+    for (int y = 0; y < rows; y++) {
+        const uint32_t *in = cells + (size_t)y * W;
+        uint16_t *out = dst + (size_t)y * W;
+        for (int i = 0; i + 32 <= W; i += 32) {
+            uint64_t acc[4] = { flags, flags, flags, flags }, w;
+            _Pragma("GCC unroll 16") for (int k = 0; k < 16; k++) {
+                memcpy(&w, in + i + 2 * k, 8);
+                __asm__("and %1, %0" : "+r"(acc[k % 4]) : "rm"(w));
+            }
+            if (((acc[0] & acc[1]) & (acc[2] & acc[3]) & flags) != flags)
+                abort();
+            __m256i a = load_kept(in + i), b = load_kept(in + i + 8), c = load_kept(in + i + 16),
+                    d = load_kept(in + i + 24);
+            store(out + i, pack_lib(a, b));
+            store(out + i + 16, pack_lib(c, d));
+        }
+    }
+}
+
 /* A row built in a buffer on the stack, then copied by memcpy. */
 __attribute__((noinline, target("avx2"))) static void v_row_buffer(void)
 {
@@ -238,6 +265,7 @@ int main(int argc, char **argv)
         { "value at bits 8-23, pshufb + or", v_shuf_or, 1 },
         { "one test for two groups", v_test_two_groups, 1 },
         { "row buffer + memcpy", v_row_buffer, 1 },
+        { "group test on the integer side", v_scalar_test, 1 },
         { "no group test (wrong on mixed pages)", v_no_test, 1 },
         { "loads and stores only (no pack)", v_load_store_only, 0 },
     };

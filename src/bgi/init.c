@@ -56,7 +56,7 @@ BGI_EXPORT void bgi_graphdefaults(struct bgi *g)
     g->xasp = m ? m->xasp : 10000;
     g->yasp = 10000;
     bgi_palette_reset(g);
-    bgi_canvas_damage_all(&g->pages[g->visual]);
+    bgi_canvas_repaint_all(&g->pages[g->visual]);
 }
 
 /* BGI_SIZE's limits: at least two 8x8 characters each way (a smaller

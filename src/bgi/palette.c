@@ -84,7 +84,7 @@ static void palette_changed(struct bgi *g)
 {
     g->lut_dirty = true;
     /* Every pixel of that colour changes: the whole visible page is damaged. */
-    bgi_canvas_damage_all(&g->pages[g->visual]);
+    bgi_canvas_repaint_all(&g->pages[g->visual]);
     bgi_drawn(g);
 }
 

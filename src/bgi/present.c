@@ -79,7 +79,7 @@ static void show(struct bgi *g, bool whole)
         whole = true;
     }
     if (whole)
-        bgi_canvas_damage_all(page);
+        bgi_canvas_repaint_all(page);
     /* a frame the display held back is owed even without new damage */
     if (bgi_rect_is_empty(page->dirty) && !moved && !d->deferred)
         return;

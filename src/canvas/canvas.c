@@ -83,7 +83,7 @@ int bgi_canvas_clear(bgi_canvas *c, bgi_cell v)
             c->px32[i] = v;
         memset(c->rgb_rows, bgi_cell_rgb(v), (size_t)c->h);
     }
-    bgi_canvas_damage_all(c);
+    bgi_canvas_repaint_all(c); /* the marks are set above */
     return 0;
 }
 

@@ -46,8 +46,9 @@ typedef struct bgi_canvas {
      * bgi_canvas_clear and bgi_canvas_mark_rgb_rows, and by a present that
      * converted a whole row and found it so (convert.c writes the marks of
      * a page it is given const: they are a hint about the cells, not
-     * cells); dropped by bgi_canvas_damage, which every writer calls for
-     * what it wrote, except while keep_rgb_rows says the write keeps it. */
+     * cells); dropped by bgi_canvas_damage (and _damage_all), which every
+     * writer calls for what it wrote, except while keep_rgb_rows says the
+     * write keeps it. */
     uint8_t *rgb_rows;
     /* Set by a writer around a write that leaves every true-colour cell a
      * true colour (COPY, OR or AND of true colours only); the damage of
@@ -148,9 +149,14 @@ static inline bool bgi_canvas_row_rgb(const bgi_canvas *c, int y)
 {
     return c->wide && c->rgb_rows && c->rgb_rows[y];
 }
-/* The whole page is to be shown again (a palette change, a page flip): no
- * cell was written, so it keeps the marks. Writers use bgi_canvas_damage. */
+/* The whole page is damaged: bgi_canvas_damage of all of it. */
 static inline void bgi_canvas_damage_all(bgi_canvas *c)
+{
+    bgi_canvas_damage(c, 0, 0, c->w - 1, c->h - 1);
+}
+/* The whole page is to be shown again though no cell was written (a
+ * palette change, a page flip, a console given back): it keeps the marks. */
+static inline void bgi_canvas_repaint_all(bgi_canvas *c)
 {
     c->dirty.x0 = 0;
     c->dirty.y0 = 0;

@@ -45,7 +45,7 @@
 #define W 640
 #define H 480
 
-static const char *const steps[] = { "fill", "pageB", "damage1", "damage2", NULL };
+static const char *const steps[] = { "fill", "pageB", "damage1", "damage2", "band", "again", NULL };
 
 static uint32_t lut[256];
 
@@ -114,6 +114,11 @@ static bgi_canvas *apply(bgi_canvas pages[2], int i, bgi_rect *r, bool *whole)
     case 1: draw_pageb(c); break;
     case 2: rect(c, 100, 100, 199, 149, 14); break;
     case 3: rect(c, 300, 200, 420, 260, (bgi_cell)COLOR(0x12, 0x34, 0x56)); break;
+    /* Rows of true colours only, damaged whole: the present learns them
+     * (canvas.h's marks), and the next one converts them without telling
+     * kinds of cell apart, beside rows converted with the test. */
+    case 4: rect(c, 0, 300, W - 1, 339, (bgi_cell)COLOR(0x20, 0x90, 0x40)); break;
+    case 5: bgi_canvas_repaint_all(c); break;
     }
     *r = c->dirty;
     *whole = i <= 1;
@@ -204,6 +209,10 @@ static int cmd_show(void)
         bgi_rect r;
         bool whole;
         bgi_canvas *c = apply(pages, i, &r, &whole);
+        /* the marks are learnt by the rows of 32- and 16-bit formats */
+        bool learns = d.format && (strstr(d.format, "8888") || strstr(d.format, "565"));
+        if (strcmp(steps[i], "again") == 0 && learns && !bgi_canvas_row_rgb(c, 320))
+            say("@@FAIL again: the band's rows were presented whole and are not marked\n");
         int rc = present(&d, c, r, whole);
         if (rc)
             say("@@FAIL present %s: %s\n", steps[i], strerror(-rc));

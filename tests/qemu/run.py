@@ -22,7 +22,7 @@ import shots  # noqa: E402  (PPM files and polling a screen, shared with tests/t
 import conio_check  # noqa: E402  (the conio-* test: the console's cells, /dev/vcsa1)
 
 SKIP = 77
-STEPS = ["fill", "pageB", "damage1", "damage2"]
+STEPS = ["fill", "pageB", "damage1", "damage2", "band", "again"]
 
 # labdemo: after each step's screendump the host presses a key (QEMU sendkey,
 # through the PS/2 keyboard, atkbd and evdev) and the program reports the

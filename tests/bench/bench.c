@@ -298,7 +298,7 @@ static void present_bench(bgi_pixfmt fmt, const char *name, int sc, int rows)
         best_copy = r > best_copy ? r : best_copy;
         t = now();
         for (long i = 0; i < n; i++) {
-            if (present_unmarked) /* 32 or 480 bytes: counted with the present */
+            if (present_unmarked && canvas()->rgb_rows) /* 32 or 480 bytes: counted too */
                 memset(canvas()->rgb_rows + y0, 0, (size_t)rows);
             bgi_convert(&cv, canvas(), lut, area);
         }

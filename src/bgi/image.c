@@ -83,6 +83,8 @@ static bool all_rgb(const bgi_cell *s, size_t n)
     return all != 0;
 }
 
+/* A true colour on either side gives a true colour, whatever the op: the
+ * rows' marks that bgi_put_cells keeps depend on it (canvas.h). */
 static inline bgi_cell combine(bgi_cell dst, bgi_cell src, int op, bgi_cell mask)
 {
     bgi_cell r;

@@ -51,8 +51,9 @@ typedef struct bgi_canvas {
      * write keeps it. */
     uint8_t *rgb_rows;
     /* Set by a writer around a write that leaves every true-colour cell a
-     * true colour (COPY, OR or AND of true colours only); the damage of
-     * that write then keeps the rows' marks. */
+     * true colour (COPY, OR or AND of true colours only; putimage, whose
+     * every op on a true colour gives one); the damage of that write then
+     * keeps the rows' marks. */
     bool keep_rgb_rows;
 } bgi_canvas;
 

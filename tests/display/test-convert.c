@@ -362,53 +362,60 @@ static void test_geometry(void)
  * The marks a present learns (canvas.h): a whole row converted and found
  * all true colours is marked, a row with one index anywhere (in a group,
  * in the tail past the last group) or converted only in part is not; and
- * a marked row is then converted as before. Every format, at scale 1 (the
+ * a marked row is then converted as before. Every format, scales 1-3 (the
  * 24-bit ones, cell by cell, neither learn nor use the marks).
  */
 static void test_learning(const uint32_t *lut)
 {
-    for (size_t i = 0; i < sizeof all_formats / sizeof all_formats[0]; i++) {
-        bgi_pixfmt f = all_formats[i];
-        enum { LW = 69, LH = 6 };
-        bgi_canvas page;
-        bgi_canvas_init(&page, LW, LH);
-        CHECK(bgi_canvas_widen(&page) == 0, "widen");
-        for (int y = 0; y < LH; y++)
-            for (int x = 0; x < LW; x++)
-                bgi_canvas_set(&page, x, y, BAREBGI_RGB_FLAG | hash((uint32_t)(x + 97 * y)));
-        bgi_canvas_set(&page, LW - 1, 1, 7); /* in the tail (69 = 2 x 32 + 5, 4 x 16 + 5) */
-        bgi_canvas_set(&page, 20, 2, 3);     /* in a group */
-        bgi_canvas_set(&page, 40, 3, 300);   /* an index above 16 */
-        int bpp = bgi_pixfmt_bytes(f);
-        uint8_t *fb = malloc((size_t)LW * LH * (size_t)bpp);
-        bgi_surface s = { fb, (size_t)LW * (size_t)bpp, LW, LH, f };
-        bgi_converter cv;
-        CHECK(bgi_converter_init(&cv, &s, LW, LH, 1) == 0, "init");
-        CHECK(bgi_converter_use_isa(&cv, isa) != NULL, "instruction set %d", isa);
-        bgi_convert(&cv, &page, lut, (bgi_rect){ 1, 0, LW - 1, LH - 1 }); /* in part */
-        bgi_convert(&cv, &page, lut, (bgi_rect){ 0, 0, LW - 2, LH - 1 });
-        for (int y = 0; y < LH; y++)
-            CHECK(!bgi_canvas_row_rgb(&page, y), "%s: row %d learnt from part of it",
-                  bgi_pixfmt_name(f), y);
-        bgi_convert(&cv, &page, lut, (bgi_rect){ 0, 0, LW - 1, LH - 1 });
-        for (int y = 0; y < LH; y++) {
-            bool want = bpp != 3 && (y == 0 || y >= 4); /* 24-bit rows go cell by cell */
-            CHECK(bgi_canvas_row_rgb(&page, y) == want, "%s isa %d: row %d %s", bgi_pixfmt_name(f),
-                  isa, y, want ? "not learnt" : "marked, and it holds an index");
-        }
-        memset(fb, SENTINEL, (size_t)LW * LH * (size_t)bpp);
-        bgi_convert(&cv, &page, lut, (bgi_rect){ 0, 0, LW - 1, LH - 1 }); /* with the marks */
-        for (int y = 0; y < LH; y++)
-            for (int x = 0; x < LW; x++) {
-                uint8_t px[4];
-                ref_bytes(f, cell_rgb(bgi_canvas_get(&page, x, y), lut), px);
-                CHECK(!memcmp(fb + ((size_t)y * LW + (size_t)x) * (size_t)bpp, px, (size_t)bpp),
-                      "%s isa %d: pixel %d,%d of a marked row", bgi_pixfmt_name(f), isa, x, y);
+    for (size_t i = 0; i < sizeof all_formats / sizeof all_formats[0]; i++)
+        for (int sc = 1; sc <= 3; sc++) {
+            bgi_pixfmt f = all_formats[i];
+            enum { LW = 69, LH = 7 };
+            bgi_canvas page;
+            bgi_canvas_init(&page, LW, LH);
+            CHECK(bgi_canvas_widen(&page) == 0, "widen");
+            for (int y = 0; y < LH; y++)
+                for (int x = 0; x < LW; x++)
+                    bgi_canvas_set(&page, x, y, BAREBGI_RGB_FLAG | hash((uint32_t)(x + 97 * y)));
+            bgi_canvas_set(&page, LW - 1, 1, 7); /* in the tail (69 = 2 x 32 + 5, 4 x 16 + 5) */
+            bgi_canvas_set(&page, 20, 2, 3);     /* in a group */
+            bgi_canvas_set(&page, 40, 3, 300);   /* an index above 16 */
+            for (int x = 0; x < 32; x++)         /* whole groups of small indices, then */
+                bgi_canvas_set(&page, x, 6, (uint32_t)x & 15); /* true colours: round again */
+            int bpp = bgi_pixfmt_bytes(f);
+            size_t pitch = (size_t)LW * (size_t)sc * (size_t)bpp;
+            uint8_t *fb = malloc(pitch * LH * (size_t)sc);
+            bgi_surface s = { fb, pitch, LW * sc, LH * sc, f };
+            bgi_converter cv;
+            CHECK(bgi_converter_init(&cv, &s, LW, LH, sc) == 0, "init");
+            CHECK(bgi_converter_use_isa(&cv, isa) != NULL, "instruction set %d", isa);
+            bgi_convert(&cv, &page, lut, (bgi_rect){ 1, 0, LW - 1, LH - 1 }); /* in part */
+            bgi_convert(&cv, &page, lut, (bgi_rect){ 0, 0, LW - 2, LH - 1 });
+            for (int y = 0; y < LH; y++)
+                CHECK(!bgi_canvas_row_rgb(&page, y), "%s: row %d learnt from part of it",
+                      bgi_pixfmt_name(f), y);
+            bgi_convert(&cv, &page, lut, (bgi_rect){ 0, 0, LW - 1, LH - 1 });
+            for (int y = 0; y < LH; y++) {
+                /* 24-bit rows go cell by cell */
+                bool want = bpp != 3 && (y == 0 || y == 4 || y == 5);
+                CHECK(bgi_canvas_row_rgb(&page, y) == want, "%s isa %d scale %d: row %d %s",
+                      bgi_pixfmt_name(f), isa, sc, y,
+                      want ? "not learnt" : "marked, and it holds an index");
             }
-        bgi_converter_free(&cv);
-        bgi_canvas_free(&page);
-        free(fb);
-    }
+            memset(fb, SENTINEL, pitch * LH * (size_t)sc);
+            bgi_convert(&cv, &page, lut, (bgi_rect){ 0, 0, LW - 1, LH - 1 }); /* with the marks */
+            for (int y = 0; y < LH * sc; y++)
+                for (int x = 0; x < LW * sc; x++) {
+                    uint8_t px[4];
+                    ref_bytes(f, cell_rgb(bgi_canvas_get(&page, x / sc, y / sc), lut), px);
+                    CHECK(!memcmp(fb + (size_t)y * pitch + (size_t)x * (size_t)bpp, px,
+                                  (size_t)bpp),
+                          "%s isa %d scale %d: pixel %d,%d", bgi_pixfmt_name(f), isa, sc, x, y);
+                }
+            bgi_converter_free(&cv);
+            bgi_canvas_free(&page);
+            free(fb);
+        }
 }
 
 int main(void)

@@ -415,19 +415,10 @@ static void present_section(long nl)
         line(0, y, 639, y);
     }
     present_benches("-rgb");
-    /* The same gradient with its rows not marked as all true colours
-     * (canvas.h): each row once held an index and was then drawn in two
-     * halves, and the marks a present learns are dropped before each one,
-     * so the present tells the kinds of cell apart group by group, as the
-     * first present of any true-colour rows that were not cleared or
-     * filled to the edges in a true colour. Its checksums are the `rgb`
-     * page's. */
-    for (int y = 0; y < 480; y++) {
-        putpixel(0, y, WHITE);
-        setcolor(COLOR(y / 2, 255 - y / 2, (y * 7) & 255));
-        line(0, y, 319, y);
-        line(320, y, 639, y);
-    }
+    /* The same page with its rows' marks (canvas.h) dropped before each
+     * present, so the present tells the kinds of cell apart group by group,
+     * as the first present of true-colour rows that were not cleared or
+     * filled to the edges in a true colour. */
     present_unmarked = true;
     present_benches("-rgb-unmarked");
     present_unmarked = false;

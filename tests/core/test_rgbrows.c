@@ -18,6 +18,7 @@
 #include "check.h"
 #include "display/convert.h"
 #include "graphics.h"
+#include "../display/refpix.h"
 
 static bgi_canvas *active(void) { return &bgi_current()->pages[bgi_current()->active]; }
 
@@ -80,13 +81,12 @@ static void check_converted(const char *after)
             for (int y = 0; y < h && !bad; y++)
                 for (int x = 0; x < w && !bad; x++) {
                     bgi_cell c = bgi_canvas_get(page, x, y);
-                    uint32_t rgb = (c & BAREBGI_RGB_FLAG) ? c & 0xffffff : lut[c & 0xff];
-                    uint32_t want = bgi_pixfmt_pack(fmts[f], rgb), got = 0;
-                    memcpy(&got, s.base + (size_t)y * s.pitch + (size_t)x * (size_t)bpp,
-                           (size_t)bpp);
-                    if (got != want) {
-                        fprintf(stderr, "after %s: %s isa %d pixel %d,%d is %06x, cell %08x wants %06x\n",
-                                after, bgi_pixfmt_name(fmts[f]), isa, x, y, got, c, want);
+                    uint8_t want[4];
+                    ref_bytes(fmts[f], cell_rgb(c, lut), want);
+                    const uint8_t *got = s.base + (size_t)y * s.pitch + (size_t)x * (size_t)bpp;
+                    if (memcmp(got, want, (size_t)bpp) != 0) {
+                        fprintf(stderr, "after %s: %s isa %d pixel %d,%d is not cell %08x's colour %06x\n",
+                                after, bgi_pixfmt_name(fmts[f]), isa, x, y, c, cell_rgb(c, lut));
                         bad = 1;
                     }
                 }

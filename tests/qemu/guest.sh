@@ -49,7 +49,19 @@ wait_file() { # FILE PATTERN: up to 20 s
     while ! grep -q "$2" "$1" 2>/dev/null && [ $n -lt 400 ]; do sleep 0.05; n=$((n + 1)); done
     grep -q "$2" "$1" 2>/dev/null
 }
-crtc() { [ -f /tmp/crtc ] && cat /tmp/crtc || echo -; }
+# The buffer scanned out now: crtcwatch's file taken away twice and waited
+# for, so that the second sample was read wholly after this call began. A
+# sample read as it was could be a poll older than the last program's
+# exit (ttyquit once took the buffer of the test before it as the one to
+# come back to).
+crtc() {
+    [ "$DRM" = 1 ] || { echo -; return; } # no watcher: the checks are DRM's only
+    for k in 1 2; do
+        rm -f /tmp/crtc
+        wait_file /tmp/crtc . || { echo -; return; }
+    done
+    cat /tmp/crtc
+}
 shot() { echo "@@SHOT $1 - - 0x0 0 0 0"; read -r ack <&3; }
 
 if [ "$DRM" = 1 ]; then
